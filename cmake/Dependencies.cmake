@@ -1,0 +1,15 @@
+# Every third-party library comes from Debian's -dev packages (see setup.sh) and is
+# found through its own CMake package configuration.
+find_package(Eigen3 3.4 CONFIG REQUIRED)
+find_package(CGAL CONFIG REQUIRED)
+find_package(embree 3 CONFIG REQUIRED)
+find_package(TBB CONFIG REQUIRED)
+find_package(VTK CONFIG REQUIRED COMPONENTS CommonCore CommonDataModel IOXML)
+find_package(CLI11 CONFIG REQUIRED)
+find_package(tomlplusplus CONFIG REQUIRED)
+find_package(fmt CONFIG REQUIRED)
+find_package(spdlog CONFIG REQUIRED)
+find_package(ZLIB REQUIRED)
+find_package(Threads REQUIRED)
+message(STATUS "  Eigen ${Eigen3_VERSION}, CGAL ${CGAL_VERSION}, Embree ${embree_VERSION}, TBB ${TBB_VERSION}, VTK ${VTK_VERSION}")
+message(STATUS "  CLI11 ${CLI11_VERSION}, toml++ ${tomlplusplus_VERSION}, spdlog ${spdlog_VERSION}, fmt ${fmt_VERSION}, zlib ${ZLIB_VERSION_STRING}")

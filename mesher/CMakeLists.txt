@@ -1,0 +1,1 @@
+# stage mesher: library + thin executable (filled in by the integration step)

@@ -1,0 +1,1 @@
+# stage remap: library + thin executable (filled in by the integration step)

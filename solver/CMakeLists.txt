@@ -1,0 +1,1 @@
+# stage solver: library + thin executable (filled in by the integration step)

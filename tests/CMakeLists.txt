@@ -1,0 +1,35 @@
+# Test suite. Labels (ctest -L): unit (seconds), verification (exact solutions, convergence
+# order), validation (published figures), regression (small stored references), slow (full
+# studies, not run by CI). Every test binary runs with floating-point exceptions trapped.
+find_package(GTest CONFIG REQUIRED)
+
+set(CARTWHEEL_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH
+    "The project's shared folder (reference data, real input files)")
+message(STATUS "  shared data: ${CARTWHEEL_SHARED_DIR}")
+
+add_library(cartwheel_test_support STATIC support/test_main.cpp support/validation_table.cpp
+                                          support/test_paths.cpp)
+target_include_directories(cartwheel_test_support PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(cartwheel_test_support PUBLIC cartwheel::common GTest::gtest GTest::gmock)
+target_compile_definitions(cartwheel_test_support PRIVATE
+  CARTWHEEL_SHARED_DIR="${CARTWHEEL_SHARED_DIR}"
+  CARTWHEEL_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  CARTWHEEL_BINARY_DIR="${PROJECT_BINARY_DIR}")
+cartwheel_target_defaults(cartwheel_test_support)
+
+# cartwheel_add_test(NAME name SOURCES a.cpp ... LABELS unit ... [LIBRARIES lib ...] [TIMEOUT s])
+function(cartwheel_add_test)
+  cmake_parse_arguments(T "" "NAME;TIMEOUT" "SOURCES;LABELS;LIBRARIES" ${ARGN})
+  add_executable(${T_NAME} ${T_SOURCES})
+  target_link_libraries(${T_NAME} PRIVATE cartwheel_test_support ${T_LIBRARIES})
+  cartwheel_target_defaults(${T_NAME})
+  set_target_properties(${T_NAME} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
+  add_test(NAME ${T_NAME} COMMAND ${T_NAME} WORKING_DIRECTORY ${PROJECT_BINARY_DIR})
+  if(NOT T_TIMEOUT)
+    set(T_TIMEOUT 600)
+  endif()
+  set_tests_properties(${T_NAME} PROPERTIES LABELS "${T_LABELS}" TIMEOUT ${T_TIMEOUT})
+endfunction()
+
+add_subdirectory(unit)
+add_subdirectory(cli)

@@ -1,0 +1,1 @@
+# unit tests, one subfolder per module
