@@ -10,7 +10,7 @@ message(STATUS "  shared data: ${CARTWHEEL_SHARED_DIR}")
 add_library(cartwheel_test_support STATIC support/test_main.cpp support/validation_table.cpp
                                           support/test_paths.cpp)
 target_include_directories(cartwheel_test_support PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(cartwheel_test_support PUBLIC cartwheel::common GTest::gtest GTest::gmock)
+target_link_libraries(cartwheel_test_support PUBLIC cartwheel::core GTest::gtest GTest::gmock)
 target_compile_definitions(cartwheel_test_support PRIVATE
   CARTWHEEL_SHARED_DIR="${CARTWHEEL_SHARED_DIR}"
   CARTWHEEL_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"

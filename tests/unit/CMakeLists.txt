@@ -1,1 +1,6 @@
-# unit tests, one subfolder per module
+# Unit tests, one subfolder per module (each links the module it tests).
+add_subdirectory(core)
+add_subdirectory(geometry)
+add_subdirectory(shapes)
+add_subdirectory(motion)
+add_subdirectory(casefile)

@@ -1,1 +1,0 @@
-target_sources(cartwheel_common PRIVATE ${CMAKE_CURRENT_LIST_DIR}/surface.cpp)
