@@ -22,6 +22,10 @@ cartwheel_module(NAME core
   SOURCES
     config/toml_table.cpp
     io/atomic_output.cpp
+    io/container.cpp
+    io/vtk_output.cpp
+    log/log.cpp
+    log/progress.cpp
     geometry/surface.cpp
   PUBLIC_LIBS Eigen3::Eigen tomlplusplus::tomlplusplus spdlog::spdlog fmt::fmt TBB::tbb
   PRIVATE_LIBS ZLIB::ZLIB ${VTK_LIBRARIES} Threads::Threads)

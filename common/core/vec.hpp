@@ -8,6 +8,7 @@
 /// geometry units (the reference length D for the rolling missile).
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 namespace cartwheel {
 

@@ -33,8 +33,7 @@ void rename_into_place(const std::filesystem::path& temporary,
     }
     std::error_code ec;
     std::filesystem::rename(temporary, target, ec);
-    if (ec)
-        throw InputError(fmt::format("{}: cannot write: {}", target.string(), ec.message()));
+    if (ec) throw InputError(fmt::format("{}: cannot write: {}", target.string(), ec.message()));
 }
 
 AtomicOutput::AtomicOutput(std::filesystem::path target, bool binary)

@@ -41,12 +41,10 @@ class AtomicOutput {
 /// renames onto `target`; removes the temporary file if write throws or returns false.
 template <class Writer> void write_atomically(const std::filesystem::path& target, Writer&& write);
 
-void rename_into_place(const std::filesystem::path& temporary,
-                       const std::filesystem::path& target);
+void rename_into_place(const std::filesystem::path& temporary, const std::filesystem::path& target);
 std::filesystem::path temporary_path_for(const std::filesystem::path& target);
 
-template <class Writer>
-void write_atomically(const std::filesystem::path& target, Writer&& write) {
+template <class Writer> void write_atomically(const std::filesystem::path& target, Writer&& write) {
     const std::filesystem::path tmp = temporary_path_for(target);
     try {
         write(tmp);

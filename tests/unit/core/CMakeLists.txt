@@ -1,1 +1,5 @@
-# unit tests of common/core
+cartwheel_add_test(NAME test_core
+  SOURCES test_toml_table.cpp test_container.cpp test_atomic_output.cpp test_vtk_output.cpp
+          test_surface.cpp
+  LABELS unit
+  LIBRARIES cartwheel::core ${VTK_LIBRARIES})

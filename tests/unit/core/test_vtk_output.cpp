@@ -1,0 +1,35 @@
+#include "common/io/vtk_output.hpp"
+
+#include "tests/support/fpe.hpp"
+#include "tests/support/test_paths.hpp"
+
+#include <gtest/gtest.h>
+
+#include <vtkCellData.h>
+#include <vtkNew.h>
+#include <vtkPolyData.h>
+#include <vtkXMLPolyDataReader.h>
+
+using namespace cartwheel;
+
+TEST(VtkOutput, SurfaceReadsBackInVtk) {
+    test::FpeTrapsOff traps; // VTK's reader computes bounds with infinities on purpose
+    Triangulation t;
+    t.vertices = {Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0), Vec3(0, 0, 1)};
+    t.facets = {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}};
+    t.facet_component = {0, 0, 1, 1};
+    t.components = {{1, "a"}, {5, "b"}};
+    auto path = test::scratch_dir("vtk_surface") / "tet.vtp";
+    write_surface_vtp(path, t, {{"area", 1, {0.5, 0.5, 0.5, 0.866}}});
+
+    vtkNew<vtkXMLPolyDataReader> reader;
+    reader->SetFileName(path.c_str());
+    reader->Update();
+    vtkPolyData* poly = reader->GetOutput();
+    EXPECT_EQ(poly->GetNumberOfPoints(), 4);
+    EXPECT_EQ(poly->GetNumberOfCells(), 4);
+    auto* tags = poly->GetCellData()->GetArray("component_tag");
+    ASSERT_NE(tags, nullptr);
+    EXPECT_EQ(tags->GetTuple1(3), 5.0);
+    ASSERT_NE(poly->GetCellData()->GetArray("area"), nullptr);
+}
