@@ -28,6 +28,8 @@ std::string Range::describe() const {
 namespace {
 
 std::string render(const toml::node& node) {
+    // Floats as the shortest text that reads back the same (0.6, not 0.59999999999999998).
+    if (auto d = node.value_exact<double>()) return fmt::format("{}", *d);
     std::ostringstream out;
     node.visit([&](auto&& v) { out << v; });
     std::string s = out.str();
@@ -113,6 +115,22 @@ void TomlTable::fail(std::string_view key, std::string_view message) const {
 }
 
 bool TomlTable::has(std::string_view key) const { return m_table->contains(key); }
+
+bool TomlTable::is_table(std::string_view key) const {
+    const toml::node* node = m_table->get(key);
+    return node && node->is_table();
+}
+
+bool TomlTable::is_array(std::string_view key) const {
+    const toml::node* node = m_table->get(key);
+    return node && node->is_array();
+}
+
+std::vector<std::string> TomlTable::keys() const {
+    std::vector<std::string> out;
+    for (auto&& [k, v] : *m_table) out.emplace_back(k.str());
+    return out;
+}
 
 const toml::node* TomlTable::find(std::string_view key) {
     const toml::node* node = m_table->get(key);
@@ -227,6 +245,50 @@ std::vector<double> TomlTable::numbers(std::string_view key, std::size_t size, R
             throw InputError(fmt::format("{}: {} = {}: {}", location(item), key_path(item_key),
                                          render(item), range.describe()));
         out.push_back(v);
+    }
+    return out;
+}
+
+std::vector<std::int64_t> TomlTable::integers(std::string_view key, std::size_t size, Range range) {
+    const toml::node& node = require(key);
+    const toml::array* array = node.as_array();
+    if (!array) fail(key, fmt::format("expected an array of integers, got a {}", type_name(node)));
+    if (size != 0 && array->size() != size)
+        fail(key, fmt::format("expected {} integers, got {}", size, array->size()));
+    if (array->empty()) fail(key, "expected at least one integer");
+    std::vector<std::int64_t> out;
+    out.reserve(array->size());
+    for (std::size_t i = 0; i < array->size(); ++i) {
+        const toml::node& item = *array->get(i);
+        std::string item_key = fmt::format("{}[{}]", key, i);
+        auto n = item.value_exact<std::int64_t>();
+        if (!n)
+            throw InputError(fmt::format("{}: {}: expected an integer, got a {}", location(item),
+                                         key_path(item_key), type_name(item)));
+        if (!range.contains(static_cast<double>(*n)))
+            throw InputError(fmt::format("{}: {} = {}: {}", location(item), key_path(item_key),
+                                         render(item), range.describe()));
+        out.push_back(*n);
+    }
+    return out;
+}
+
+std::vector<std::string> TomlTable::strings(std::string_view key, std::size_t size) {
+    const toml::node& node = require(key);
+    const toml::array* array = node.as_array();
+    if (!array) fail(key, fmt::format("expected an array of strings, got a {}", type_name(node)));
+    if (size != 0 && array->size() != size)
+        fail(key, fmt::format("expected {} strings, got {}", size, array->size()));
+    if (array->empty()) fail(key, "expected at least one string");
+    std::vector<std::string> out;
+    out.reserve(array->size());
+    for (std::size_t i = 0; i < array->size(); ++i) {
+        const toml::node& item = *array->get(i);
+        auto s = item.value_exact<std::string>();
+        if (!s)
+            throw InputError(fmt::format("{}: {}: expected a string, got a {}", location(item),
+                                         key_path(fmt::format("{}[{}]", key, i)), type_name(item)));
+        out.push_back(*s);
     }
     return out;
 }

@@ -57,6 +57,11 @@ class TomlTable {
     static toml::table parse_text(std::string_view text, const std::string& name);
 
     bool has(std::string_view key) const;
+    /// True if `key` is present and holds a table (inline or not) / an array.
+    bool is_table(std::string_view key) const;
+    bool is_array(std::string_view key) const;
+    /// The keys of this table, in the order toml++ iterates them (sorted).
+    std::vector<std::string> keys() const;
     const std::string& path() const { return m_path; }
 
     double number(std::string_view key, Range range = Range::any());
@@ -80,6 +85,11 @@ class TomlTable {
     /// An array of numbers; `size` 0 accepts any length (at least one element).
     std::vector<double> numbers(std::string_view key, std::size_t size = 0,
                                 Range range = Range::any());
+    /// An array of integers; `size` 0 accepts any length (at least one element).
+    std::vector<std::int64_t> integers(std::string_view key, std::size_t size = 0,
+                                       Range range = Range::any());
+    /// An array of strings; `size` 0 accepts any length (at least one element).
+    std::vector<std::string> strings(std::string_view key, std::size_t size = 0);
     template <std::size_t N> std::array<double, N> vector(std::string_view key) {
         std::vector<double> v = numbers(key, N);
         std::array<double, N> a{};

@@ -1,5 +1,12 @@
 # module motion: see common/CMakeLists.txt (cartwheel_module)
+# Prescribed motion: roll, canard dither through a rate-limited actuator, pitching, time scales.
 cartwheel_module(NAME motion
   SOURCES
-    placeholder.cpp
+    actuator.cpp
+    canard_motion.cpp
+    deflection_profile.cpp
+    frames.cpp
+    pitching.cpp
+    roll.cpp
+    time_scale.cpp
   PUBLIC_LIBS cartwheel::core)

@@ -1,5 +1,13 @@
 # module shapes: see common/CMakeLists.txt (cartwheel_module)
 cartwheel_module(NAME shapes
   SOURCES
-    placeholder.cpp
+    mesh_builder.cpp
+    sphere.cpp
+    revolution.cpp
+    fins.cpp
+    missile.cpp
+    airfoils.cpp
+    transform.cpp
+    recipe.cpp
+    recipe_parse.cpp
   PUBLIC_LIBS cartwheel::core)

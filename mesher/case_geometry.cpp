@@ -1,0 +1,137 @@
+#include "mesher/case_geometry.hpp"
+
+#include "common/core/error.hpp"
+#include "common/geometry/surface_io.hpp"
+#include "common/shapes/transform.hpp"
+
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+namespace cartwheel {
+
+double step_time(const Case& c, std::int64_t step) {
+    if (c.time.mode == TimeSettings::Mode::steady) {
+        if (step != 0)
+            throw InputError(fmt::format("{}: step {}: a steady case has step 0 only",
+                                         c.info.file.string(), step));
+        return 0.0;
+    }
+    if (step < 0 || step > c.time.steps)
+        throw InputError(fmt::format("{}: step {} is outside 0..{} (time.steps)",
+                                     c.info.file.string(), step, c.time.steps));
+    if (!c.time.dt_s)
+        throw InputError(fmt::format("{}: the time step in seconds is unknown (give "
+                                     "reference.length_m and the freestream speed of sound)",
+                                     c.info.file.string()));
+    return static_cast<double>(step) * *c.time.dt_s;
+}
+
+namespace {
+
+/// Renames a file part's tagged components as the case names them.
+void apply_names(Triangulation& surface, const FilePart& part) {
+    for (const auto& [tag, name] : part.names) {
+        bool found = false;
+        for (Component& component : surface.components)
+            if (component.tag == tag) {
+                component.name = name;
+                found = true;
+            }
+        if (!found)
+            throw InputError(fmt::format("{}: has no component tag {} (named '{}' in the case)",
+                                         part.path.string(), tag, name));
+    }
+}
+
+template <int Dim> Surface<Dim> build_part(const GeometryPart& part) {
+    if (const auto* recipe = std::get_if<ShapeRecipe>(&part.source)) {
+        if (recipe->dimension() != Dim)
+            throw InputError(fmt::format("{}: shape '{}' is {}D in a {}D case", part.where,
+                                         recipe->kind(), recipe->dimension(), Dim));
+        if constexpr (Dim == 3)
+            return build_surface_3d(*recipe);
+        else
+            return build_surface_2d(*recipe);
+    }
+    const auto& file = std::get<FilePart>(part.source);
+    if constexpr (Dim == 3) {
+        Triangulation surface = read_surface(file.path);
+        apply_names(surface, file);
+        return surface;
+    } else {
+        throw InputError(fmt::format("{}: {}: 2D cases take shape recipes only (no 2D surface "
+                                     "file format is supported)",
+                                     part.where, file.path.string()));
+    }
+}
+
+} // namespace
+
+template <int Dim> CaseSurface<Dim> assemble_case_surface(const Case& c, std::int64_t step) {
+    if (c.info.dimension != Dim)
+        throw std::logic_error("assemble_case_surface: dimension differs from the case's");
+    CaseSurface<Dim> out;
+    out.step = step;
+    out.time_s = step_time(c, step);
+    for (const GeometryPart& part : c.geometry.parts) {
+        Surface<Dim> piece = build_part<Dim>(part);
+        try {
+            out.surface.append(piece);
+        } catch (const InputError& e) {
+            throw InputError(fmt::format("{}: {}", part.where, e.what()));
+        }
+    }
+    for (const auto& [name, settings] : c.geometry.components)
+        if (out.surface.find_component(name) < 0)
+            throw InputError(fmt::format("{}: geometry.component.{}: no part has a component of "
+                                         "that name",
+                                         c.info.file.string(), name));
+
+    if (const auto& canards = c.motion.canards) {
+        out.canard_deflection_deg = canards->motion.deflection_deg(out.time_s);
+        if constexpr (Dim == 3) {
+            if (out.canard_deflection_deg != 0.0)
+                rotate_components(out.surface, canards->components, canards->hinge.point,
+                                  canards->hinge.axis, out.canard_deflection_deg);
+        }
+    }
+    if (c.motion.pitching &&
+        c.motion.pitching->treatment == PitchingSettings::Treatment::relative)
+        throw InputError(fmt::format("{}: motion.pitching: relative pitching (components moving "
+                                     "through a fixed mesh) is not supported yet",
+                                     c.info.file.string()));
+    out.report = check_surface(out.surface, c.info.file.filename().string());
+    return out;
+}
+
+template <int Dim> void log_surface_summary(const CaseSurface<Dim>& s) {
+    const char* measure = Dim == 3 ? "volume" : "area";
+    spdlog::info("step {} (t = {:.6g} s): {} components, {} {}, {} vertices, {} shells", s.step,
+                 s.time_s, s.surface.components.size(), s.surface.facet_count(),
+                 Dim == 3 ? "triangles" : "segments", s.surface.vertex_count(),
+                 s.report.shells.size());
+    std::vector<std::size_t> facets(s.surface.components.size(), 0);
+    for (std::int32_t c : s.surface.facet_component) ++facets[static_cast<std::size_t>(c)];
+    for (std::size_t i = 0; i < s.surface.components.size(); ++i)
+        spdlog::info("  component {:<14} tag {:>3}  {:>8} facets", s.surface.components[i].name,
+                     s.surface.components[i].tag, facets[i]);
+    for (std::size_t i = 0; i < s.report.shells.size(); ++i) {
+        std::string names;
+        for (std::int32_t c : s.report.shells[i].components)
+            names += (names.empty() ? "" : ",") +
+                     s.surface.components[static_cast<std::size_t>(c)].name;
+        spdlog::info("  shell {:>3}  {} {:.12g}  ({})", i + 1, measure, s.report.shells[i].volume,
+                     names);
+    }
+    spdlog::info("  enclosed {} (sum of shells, overlaps counted twice): {:.12g}", measure,
+                 s.report.total_volume);
+    if (s.canard_deflection_deg != 0.0)
+        spdlog::info("  canards deflected by {:.6g} deg", s.canard_deflection_deg);
+}
+
+template CaseSurface<2> assemble_case_surface<2>(const Case&, std::int64_t);
+template CaseSurface<3> assemble_case_surface<3>(const Case&, std::int64_t);
+template void log_surface_summary(const CaseSurface<2>&);
+template void log_surface_summary(const CaseSurface<3>&);
+
+} // namespace cartwheel

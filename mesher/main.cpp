@@ -1,0 +1,113 @@
+// mesher: Cartesian cut-cell meshes about component geometry, and the geometry tools that
+// prepare it. Thin shell over the mesher library.
+#include "common/cli/program.hpp"
+#include "mesher/case_geometry.hpp"
+#include "mesher/geometry_commands.hpp"
+
+#include <iostream>
+
+#include <spdlog/spdlog.h>
+
+int main(int argc, char** argv) {
+    using namespace cartwheel;
+    CLI::App app{"mesher: builds, for a case and a time step, the multilevel Cartesian cut-cell "
+                 "mesh about the case's components; its subcommands prepare and check geometry.",
+                 "mesher"};
+    app.footer("Examples:\n"
+               "  mesher geometry cases/quickstart/case.toml -o rm1.tri --vtp rm1.vtp\n"
+               "  mesher check body.stl --repair -o body.tri\n"
+               "  mesher shape sphere radius=0.5 subdivisions=5 -o sphere.tri\n"
+               "  mesher shape --list");
+    CommonOptions common;
+    add_common_options(app, common);
+
+    GeometryRequest mesh_request; // the main mode: mesh a case at a step
+    std::string mesh_output, vtk_output;
+    app.add_option("case", mesh_request.case_file, "Case file (case.toml)")
+        ->check(CLI::ExistingFile);
+    app.add_option("--step", mesh_request.step, "Time step to mesh (default 0)")
+        ->check(CLI::NonNegativeNumber);
+    app.add_option("-o,--output", mesh_output, "Mesh file to write");
+    app.add_option("--vtk", vtk_output, "Also write the cells as a ParaView .vtu");
+
+    GeometryRequest geometry;
+    std::string geometry_output, geometry_vtp;
+    CLI::App* geometry_cmd = app.add_subcommand(
+        "geometry", "Assemble the case's surface at a step (parts read or built, components "
+                    "named, canards placed), check it and write it");
+    geometry_cmd->add_option("case", geometry.case_file, "Case file")
+        ->required()
+        ->check(CLI::ExistingFile);
+    geometry_cmd->add_option("--step", geometry.step, "Time step (default 0)")
+        ->check(CLI::NonNegativeNumber);
+    geometry_cmd->add_option("-o,--output", geometry_output,
+                             "Surface file (.tri, .stl, .off, .obj, .ply; 3D only)");
+    geometry_cmd->add_option("--vtp", geometry_vtp, "ParaView surface (.vtp)");
+
+    CheckRequest check;
+    std::string check_output, check_vtp;
+    CLI::App* check_cmd = app.add_subcommand(
+        "check", "Read a surface file (.tri ASCII or binary, .stl, .off, .obj, .ply) and check "
+                 "it: finite, no degenerate triangles, closed and manifold, consistently and "
+                 "outward oriented, no self-intersection within a component");
+    check_cmd->add_option("surface", check.input, "Surface file")
+        ->required()
+        ->check(CLI::ExistingFile);
+    check_cmd->add_flag("--repair", check.repair,
+                        "Fix what is safely fixable (duplicate vertices and triangles, "
+                        "orientation) and list each change");
+    check_cmd->add_option("-o,--output", check_output, "Write the (repaired) surface here");
+    check_cmd->add_option("--vtp", check_vtp, "ParaView surface (.vtp)");
+
+    ShapeRequest shape;
+    std::string shape_output, shape_vtp;
+    bool list_shapes = false;
+    CLI::App* shape_cmd = app.add_subcommand(
+        "shape", "Build one parametric shape: KIND then key=value parameters (values in TOML "
+                 "syntax, as in a case file's [[geometry.part]])");
+    shape_cmd->add_option("kind", shape.kind, "Shape kind (see --list)");
+    shape_cmd->add_option("parameters", shape.assignments, "key=value ...");
+    shape_cmd->add_flag("--list", list_shapes, "List the shape kinds and exit");
+    shape_cmd->add_option("-o,--output", shape_output, "Surface file (3D shapes)");
+    shape_cmd->add_option("--vtp", shape_vtp, "ParaView surface (.vtp)");
+
+    auto optional_path = [](const std::string& s) -> std::optional<std::filesystem::path> {
+        if (s.empty()) return std::nullopt;
+        return s;
+    };
+
+    return run_program("mesher", app, argc, argv, common, [&]() -> int {
+        if (*geometry_cmd) {
+            geometry.output = optional_path(geometry_output);
+            geometry.vtp = optional_path(geometry_vtp);
+            run_geometry(geometry);
+            return exit_ok;
+        }
+        if (*check_cmd) {
+            check.output = optional_path(check_output);
+            check.vtp = optional_path(check_vtp);
+            run_check(check);
+            return exit_ok;
+        }
+        if (*shape_cmd) {
+            if (list_shapes) {
+                std::cout << "shape kinds:\n" << shape_kind_list();
+                return exit_ok;
+            }
+            if (shape.kind.empty())
+                throw InputError("shape: give a shape kind (mesher shape --list shows them)");
+            shape.output = optional_path(shape_output);
+            shape.vtp = optional_path(shape_vtp);
+            run_shape(shape);
+            return exit_ok;
+        }
+        if (mesh_request.case_file.empty())
+            throw InputError("give a case file to mesh, or a subcommand (see mesher --help)");
+        if (mesh_output.empty()) throw InputError("give the mesh file to write with -o");
+        // Validate everything the mesh would be built from before saying what is missing.
+        run_geometry(mesh_request);
+        throw NotBuiltYet("the inputs are valid, but the cut-cell mesh builder is not "
+                          "implemented yet; no mesh was written to " +
+                          mesh_output);
+    });
+}

@@ -1,0 +1,23 @@
+#include "solver/solver_inputs.hpp"
+
+#include "common/core/error.hpp"
+#include "common/io/container.hpp"
+
+#include <fmt/format.h>
+
+namespace cartwheel {
+
+SolverInputs validate_solver_inputs(const std::filesystem::path& case_file,
+                                    const std::filesystem::path& mesh_file) {
+    SolverInputs inputs{load_case(case_file), mesh_file};
+    const ContainerReader mesh(mesh_file, ContainerKind::mesh, inputs.c.info.dimension);
+    mesh.verify_all();
+    const std::string mesh_case = mesh.metadata("case");
+    if (!mesh_case.empty() && mesh_case != inputs.c.info.name)
+        throw InputError(fmt::format("{}: is a mesh of case '{}', not of '{}' ({})",
+                                     mesh_file.string(), mesh_case, inputs.c.info.name,
+                                     case_file.string()));
+    return inputs;
+}
+
+} // namespace cartwheel

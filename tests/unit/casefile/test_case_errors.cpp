@@ -1,0 +1,165 @@
+// One test per class of bad input: each edits the valid 3D case (tests/data/casefile), loads
+// it and asserts that the one-line InputError names the file and line and the dotted key.
+#include "common/casefile/case.hpp"
+#include "common/core/error.hpp"
+#include "tests/unit/casefile/case_text.hpp"
+
+#include <gtest/gtest.h>
+
+namespace cartwheel {
+namespace {
+
+using test::edited;
+using test::line_of;
+using test::read_text;
+
+/// Loads `text` (test::write_case) and returns the error message; fails the test if it loads.
+std::string load_error(const std::string& test, const std::string& text) {
+    try {
+        (void)load_case(test::write_case(test, text));
+    } catch (const InputError& e) {
+        const std::string message = e.what();
+        EXPECT_EQ(message.find('\n'), std::string::npos) << "not one line: " << message;
+        return message;
+    }
+    ADD_FAILURE() << "the case loaded";
+    return {};
+}
+
+/// Asserts "case.toml:LINE: KEY" and `reason` in the message.
+void expect_names(const std::string& message, int line, const std::string& key,
+                  const std::string& reason) {
+    const std::string where = "case.toml:" + std::to_string(line) + ": " + key;
+    EXPECT_NE(message.find(where), std::string::npos) << "want '" << where << "' in: " << message;
+    EXPECT_NE(message.find(reason), std::string::npos) << "want '" << reason << "' in: " << message;
+}
+
+TEST(CaseErrors, UnknownKey) {
+    const std::string text = edited("mach = 1.6\n", "mach = 1.6\nmachh = 2.0\n");
+    expect_names(load_error("unknown_key", text), line_of(text, "machh"), "freestream.machh",
+                 "unknown key");
+}
+
+TEST(CaseErrors, UnknownSection) {
+    const std::string text = edited("[freestream]", "[freestrem]");
+    expect_names(load_error("unknown_section", text), line_of(text, "[freestrem]"), "freestrem",
+                 "unknown section");
+}
+
+TEST(CaseErrors, UnknownKeyInsideAShapeRecipe) {
+    const std::string text = edited("shape = \"missile\"\n", "shape = \"missile\"\nwings = 3\n");
+    expect_names(load_error("recipe_key", text), line_of(text, "wings"), "geometry.part[0].wings",
+                 "unknown key");
+}
+
+TEST(CaseErrors, WrongType) {
+    const std::string text = edited("mach = 1.6", "mach = \"fast\"");
+    expect_names(load_error("wrong_type", text), line_of(text, "mach = "), "freestream.mach",
+                 "expected a number");
+}
+
+TEST(CaseErrors, MachNotPositive) {
+    const std::string text = edited("mach = 1.6", "mach = 0.0");
+    expect_names(load_error("mach", text), line_of(text, "mach = "), "freestream.mach",
+                 "must be > 0");
+}
+
+TEST(CaseErrors, GammaNotAboveOne) {
+    const std::string text = edited("mach = 1.6\n", "mach = 1.6\ngamma = 1.0\n");
+    expect_names(load_error("gamma", text), line_of(text, "gamma"), "freestream.gamma",
+                 "must be > 1");
+}
+
+TEST(CaseErrors, NegativeSize) {
+    const std::string text = edited("radius = 2.0", "radius = -2.0");
+    expect_names(load_error("radius", text), line_of(text, "radius = -2.0"), "refine[2].radius",
+                 "must be > 0");
+    const std::string length = edited("length = 1.0 ", "length = -1.0 ");
+    expect_names(load_error("length", length), line_of(length, "length = -1.0"), "reference.length",
+                 "must be > 0");
+}
+
+TEST(CaseErrors, DeflectionBeyondActuatorLimit) {
+    const std::string text = edited("{ roll_deg = 190.0, command_deg = 15.0 }",
+                                    "{ roll_deg = 190.0, command_deg = 20.0 }");
+    expect_names(load_error("deflection", text), line_of(text, "command_deg = 20.0"),
+                 "motion.canards.events[1].command_deg", "beyond the actuator limit");
+}
+
+TEST(CaseErrors, ScheduleThatCannotBePeriodic) {
+    // Schedule 1 ends on +15 (reached at 256 deg): starting at -15 is not periodic.
+    const std::string text = edited("initial_deg = 15.0", "initial_deg = -15.0");
+    expect_names(load_error("periodic", text), line_of(text, "initial_deg"),
+                 "motion.canards.initial_deg", "cannot be periodic");
+}
+
+TEST(CaseErrors, DomainLoNotBelowHi) {
+    const std::string text = edited("hi = [44.0, 16.0, 16.0]", "hi = [44.0, 16.0, -16.0]");
+    expect_names(load_error("lo_hi", text), line_of(text, "hi = [44.0"), "domain.hi",
+                 "hi[2] = -16 must be > lo[2] = -16");
+}
+
+TEST(CaseErrors, MissingFreestream) {
+    std::string text = read_text(test::casefile_data() / "rm1_schedule1.toml");
+    const std::size_t a = text.find("[freestream]"), b = text.find("[reference]");
+    text.erase(a, b - a);
+    // A missing section has no line of its own: the document's (line 1) is named.
+    expect_names(load_error("no_freestream", text), 1, "(top level)",
+                 "missing section [freestream]");
+}
+
+TEST(CaseErrors, ComponentSettingForUnknownName) {
+    const std::string text = edited("[geometry.component.sting]", "[geometry.component.stinger]");
+    expect_names(load_error("component", text), line_of(text, "stinger"),
+                 "geometry.component.stinger", "no part produces a component named 'stinger'");
+}
+
+TEST(CaseErrors, CanardComponentUnknown) {
+    const std::string text = edited("components = [\"canard_left\", \"canard_right\"]",
+                                    "components = [\"canard_left\", \"canard_centre\"]");
+    expect_names(load_error("canard_component", text), line_of(text, "canard_centre"),
+                 "motion.canards.components", "'canard_centre'");
+}
+
+TEST(CaseErrors, DuplicateComponentName) {
+    const std::string text = edited("names = { 1 = \"sting\" }", "names = { 1 = \"body\" }");
+    expect_names(load_error("duplicate", text), line_of(text, "file = \"sting.tri\""),
+                 "geometry.part[1].file", "component 'body' is also produced by geometry.part[0]");
+}
+
+TEST(CaseErrors, VectorSizeVersusDimension) {
+    const std::string text =
+        edited("moment_centre = [10.0, 0.0, 0.0]", "moment_centre = [10.0, 0.0]");
+    expect_names(load_error("vector_size", text), line_of(text, "moment_centre"),
+                 "reference.moment_centre", "expected 3 numbers");
+}
+
+TEST(CaseErrors, MissingSurfaceFile) {
+    const std::string text = edited("file = \"sting.tri\"", "file = \"stinger.tri\"");
+    expect_names(load_error("no_file", text), line_of(text, "stinger.tri"), "geometry.part[1].file",
+                 "no such file");
+}
+
+TEST(CaseErrors, MotionNeedsUnsteadyTime) {
+    const std::string text = edited("mode = \"unsteady\"", "mode = \"steady\"");
+    expect_names(load_error("steady", text), line_of(text, "mode = \"steady\""), "time.mode",
+                 "needs mode = \"unsteady\"");
+}
+
+TEST(CaseErrors, MotionNeedsTheTimeScale) {
+    const std::string text = edited("length_m = 0.08613", "");
+    // The speed of sound alone (from temperature_k) is not a time scale: [reference] is named.
+    expect_names(load_error("time_scale", text), line_of(text, "[reference]"), "reference",
+                 "missing key 'length_m'");
+}
+
+TEST(CaseErrors, TomlSyntax) {
+    const std::string text = edited("mach = 1.6", "mach = = 1.6");
+    const std::string message = load_error("syntax", text);
+    EXPECT_NE(message.find("case.toml:" + std::to_string(line_of(text, "mach = ="))),
+              std::string::npos)
+        << message;
+}
+
+} // namespace
+} // namespace cartwheel
