@@ -95,8 +95,7 @@ template <int Dim> CaseSurface<Dim> assemble_case_surface(const Case& c, std::in
                                   canards->hinge.axis, out.canard_deflection_deg);
         }
     }
-    if (c.motion.pitching &&
-        c.motion.pitching->treatment == PitchingSettings::Treatment::relative)
+    if (c.motion.pitching && c.motion.pitching->treatment == PitchingSettings::Treatment::relative)
         throw InputError(fmt::format("{}: motion.pitching: relative pitching (components moving "
                                      "through a fixed mesh) is not supported yet",
                                      c.info.file.string()));
@@ -118,8 +117,8 @@ template <int Dim> void log_surface_summary(const CaseSurface<Dim>& s) {
     for (std::size_t i = 0; i < s.report.shells.size(); ++i) {
         std::string names;
         for (std::int32_t c : s.report.shells[i].components)
-            names += (names.empty() ? "" : ",") +
-                     s.surface.components[static_cast<std::size_t>(c)].name;
+            names +=
+                (names.empty() ? "" : ",") + s.surface.components[static_cast<std::size_t>(c)].name;
         spdlog::info("  shell {:>3}  {} {:.12g}  ({})", i + 1, measure, s.report.shells[i].volume,
                      names);
     }

@@ -16,16 +16,16 @@ namespace cartwheel {
 
 namespace {
 
-template <int Dim>
-void write_outputs(const Surface<Dim>& surface, const std::optional<std::filesystem::path>& output,
-                   const std::optional<std::filesystem::path>& vtp) {
+template <int Dim> void write_outputs(const Surface<Dim>& surface,
+                                      const std::optional<std::filesystem::path>& output,
+                                      const std::optional<std::filesystem::path>& vtp) {
     if (output) {
         if constexpr (Dim == 3) {
             write_surface(*output, surface);
             spdlog::info("wrote {}", output->string());
         } else {
-            throw InputError(fmt::format("{}: 2D surfaces are written as .vtp only (--vtp)",
-                                         output->string()));
+            throw InputError(
+                fmt::format("{}: 2D surfaces are written as .vtp only (--vtp)", output->string()));
         }
     }
     if (vtp) {
@@ -42,8 +42,8 @@ template <int Dim> void geometry_at_step(const Case& c, const GeometryRequest& r
 
 void log_report(const SurfaceReport& report, const char* measure) {
     for (std::size_t i = 0; i < report.shells.size(); ++i)
-        spdlog::info("  shell {:>3}: {} facets, {} {:.12g}", i + 1,
-                     report.shells[i].facets.size(), measure, report.shells[i].volume);
+        spdlog::info("  shell {:>3}: {} facets, {} {:.12g}", i + 1, report.shells[i].facets.size(),
+                     measure, report.shells[i].volume);
     spdlog::info("  enclosed {}: {:.12g}", measure, report.total_volume);
 }
 

@@ -28,6 +28,7 @@ int main(int argc, char** argv) {
         const RemapInputs inputs = validate_remap_inputs(from, to);
         spdlog::info("inputs valid: two {}D meshes", inputs.dimension);
         throw NotBuiltYet("the operator builder (premeshed motion) is not implemented yet; no "
-                          "operator was written to " + output);
+                          "operator was written to " +
+                          output);
     });
 }

@@ -70,8 +70,8 @@ inline int run_program(const std::string& name, CLI::App& app, int argc, char** 
     init_logging(name, options.quiet     ? Verbosity::quiet
                        : options.verbose ? Verbosity::verbose
                                          : Verbosity::normal);
-    const int threads = options.threads > 0 ? options.threads
-                                            : static_cast<int>(tbb::info::default_concurrency());
+    const int threads =
+        options.threads > 0 ? options.threads : static_cast<int>(tbb::info::default_concurrency());
     tbb::global_control threads_control(tbb::global_control::max_allowed_parallelism,
                                         static_cast<std::size_t>(threads));
     try {

@@ -27,6 +27,7 @@
 #include "common/motion/deflection_profile.hpp"
 
 #include <optional>
+#include <stdexcept>
 #include <utility>
 #include <vector>
 
@@ -36,8 +37,12 @@ namespace cartwheel {
 struct ActuatorLimits {
     double max_deg = 15.0;      ///< |delta| <= max_deg, degrees (> 0)
     double travel_time_s = 0.0; ///< time of a full travel -max -> +max, seconds (> 0)
-    /// Actuator rate 2 max / travel_time, deg/s.
-    double rate_deg_s() const { return 2.0 * max_deg / travel_time_s; }
+    /// Actuator rate 2 max / travel_time, deg/s. Throws std::logic_error if no travel time
+    /// was given (fixed or tabulated deflections have no rate).
+    double rate_deg_s() const {
+        if (!(travel_time_s > 0.0)) throw std::logic_error("actuator travel time not set");
+        return 2.0 * max_deg / travel_time_s;
+    }
 };
 
 /// One command: from roll angle `roll_deg` on, drive toward `command_deg`.

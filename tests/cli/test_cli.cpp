@@ -1,0 +1,221 @@
+// Runs build/bin/{mesher,remap,solver} as a user would and checks the contract of
+// DESIGN.md: --help describes real options; bad input exits non-zero with one line on stderr
+// naming what is wrong, and leaves no output file.
+#include "common/io/container.hpp"
+#include "tests/support/test_paths.hpp"
+
+#include <algorithm>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <sys/wait.h>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+namespace fs = std::filesystem;
+using namespace cartwheel;
+using ::testing::HasSubstr;
+using ::testing::StartsWith;
+
+namespace {
+
+struct Outcome {
+    int status = -1;
+    std::string out;
+    std::string err;
+    /// Lines of stderr (without the final newline).
+    std::vector<std::string> err_lines() const {
+        std::vector<std::string> lines;
+        std::istringstream in(err);
+        for (std::string line; std::getline(in, line);) lines.push_back(line);
+        return lines;
+    }
+};
+
+std::string slurp(const fs::path& p) {
+    std::ifstream in(p);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+Outcome run(const std::string& program, const std::string& args, const fs::path& dir) {
+    const fs::path out = dir / "stdout.txt";
+    const fs::path err = dir / "stderr.txt";
+    const std::string command = test::program(program).string() + " " + args + " >" + out.string() +
+                                " 2>" + err.string() + " </dev/null";
+    const int raw = std::system(command.c_str());
+    Outcome r;
+    r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+    r.out = slurp(out);
+    r.err = slurp(err);
+    fs::remove(out);
+    fs::remove(err);
+    return r;
+}
+
+std::string data(const std::string& relative) {
+    return (test::test_data_dir() / relative).string();
+}
+
+/// Files left in `dir` (the test's own scratch folder).
+std::size_t files_in(const fs::path& dir) {
+    return static_cast<std::size_t>(std::distance(fs::directory_iterator(dir), {}));
+}
+
+/// The reason is one line, the last on stderr (progress messages may come before it), and it
+/// is the only error line.
+void expect_one_line_error(const Outcome& r, const std::string& program, int status) {
+    EXPECT_EQ(r.status, status) << r.err;
+    const std::vector<std::string> lines = r.err_lines();
+    ASSERT_FALSE(lines.empty());
+    EXPECT_THAT(lines.back(), StartsWith(program + ": error: ")) << r.err;
+    const auto errors = std::count_if(lines.begin(), lines.end(), [](const std::string& l) {
+        return l.find(": error: ") != std::string::npos;
+    });
+    EXPECT_EQ(errors, 1) << r.err;
+}
+
+} // namespace
+
+TEST(Cli, HelpDescribesRealOptions) {
+    const fs::path dir = test::scratch_dir("cli_help");
+    Outcome m = run("mesher", "--help", dir);
+    EXPECT_EQ(m.status, 0);
+    for (const char* option : {"--step", "--output", "--vtk", "geometry", "check", "shape"})
+        EXPECT_THAT(m.out, HasSubstr(option));
+    Outcome r = run("remap", "--help", dir);
+    EXPECT_EQ(r.status, 0);
+    for (const char* option : {"mesh_n", "mesh_n1", "--output", "--paper-swept-cells"})
+        EXPECT_THAT(r.out, HasSubstr(option));
+    Outcome s = run("solver", "--help", dir);
+    EXPECT_EQ(s.status, 0);
+    for (const char* option : {"--mesh", "--restart", "--threads"})
+        EXPECT_THAT(s.out, HasSubstr(option));
+    Outcome c = run("mesher", "check --help", dir);
+    EXPECT_EQ(c.status, 0);
+    EXPECT_THAT(c.out, HasSubstr("--repair"));
+}
+
+TEST(Cli, UsageErrorsAreOneLine) {
+    const fs::path dir = test::scratch_dir("cli_usage");
+    expect_one_line_error(run("remap", "only_one_file", dir), "remap", 2);
+    expect_one_line_error(run("solver", data("cli/sphere.toml"), dir), "solver", 2); // no --mesh
+    expect_one_line_error(run("mesher", "--no-such-option", dir), "mesher", 2);
+}
+
+TEST(Cli, MesherCheckRefusesBadSurfacesWithoutOutput) {
+    const fs::path dir = test::scratch_dir("cli_check_bad");
+    const std::pair<const char*, const char*> cases[] = {
+        {"geometry/bad_open.tri", "open"},
+        {"geometry/bad_inward.tri", "inward"},
+        {"geometry/bad_nonfinite.tri", "finite"},
+        {"geometry/bad_truncated.tri", "bad_truncated.tri"},
+        {"geometry/bad_index_zero.tri", "triangle"},
+    };
+    for (const auto& [file, word] : cases) {
+        const fs::path out = dir / "out.tri";
+        Outcome r = run("mesher", "check " + data(file) + " -o " + out.string(), dir);
+        SCOPED_TRACE(file);
+        expect_one_line_error(r, "mesher", 1);
+        EXPECT_THAT(r.err, HasSubstr(word));
+        EXPECT_EQ(files_in(dir), 0u) << "an output file was left behind";
+    }
+}
+
+TEST(Cli, MesherCheckReadsRealCart3dFiles) {
+    const fs::path dir = test::scratch_dir("cli_check_real");
+    Outcome r = run("mesher",
+                    "check " + (test::shared_dir() / "data/cart3d/bullet.tri").string() +
+                        " --vtp " + (dir / "bullet.vtp").string(),
+                    dir);
+    EXPECT_EQ(r.status, 0) << r.err;
+    EXPECT_THAT(r.err, HasSubstr("4890 triangles"));
+    EXPECT_THAT(r.err, HasSubstr("enclosed volume: 24.04"));
+    EXPECT_TRUE(fs::exists(dir / "bullet.vtp"));
+}
+
+TEST(Cli, MesherShapeBuildsAndReports) {
+    const fs::path dir = test::scratch_dir("cli_shape");
+    Outcome r =
+        run("mesher", "shape sphere radius=0.5 subdivisions=2 -o " + (dir / "s.tri").string(), dir);
+    EXPECT_EQ(r.status, 0) << r.err;
+    EXPECT_THAT(r.err, HasSubstr("320 triangles"));
+    Outcome again = run("mesher", "check " + (dir / "s.tri").string(), dir);
+    EXPECT_EQ(again.status, 0) << again.err;
+
+    Outcome list = run("mesher", "shape --list", dir);
+    EXPECT_EQ(list.status, 0);
+    EXPECT_THAT(list.out, HasSubstr("missile"));
+    EXPECT_THAT(list.out, HasSubstr("naca4"));
+
+    Outcome bad = run("mesher", "shape sphere radius=-1 -o " + (dir / "bad.tri").string(), dir);
+    expect_one_line_error(bad, "mesher", 1);
+    EXPECT_THAT(bad.err, HasSubstr("radius"));
+    EXPECT_FALSE(fs::exists(dir / "bad.tri"));
+}
+
+TEST(Cli, MesherGeometryNamesTheBadKeyAndLine) {
+    const fs::path dir = test::scratch_dir("cli_geometry_bad");
+    Outcome r =
+        run("mesher", "geometry " + data("cli/typo.toml") + " -o " + (dir / "g.tri").string(), dir);
+    expect_one_line_error(r, "mesher", 1);
+    EXPECT_THAT(r.err, HasSubstr("typo.toml:14: freestream.alpah_deg: unknown key"));
+    EXPECT_EQ(files_in(dir), 0u);
+}
+
+TEST(Cli, MesherMeshModeSaysPlainlyItIsNotBuilt) {
+    const fs::path dir = test::scratch_dir("cli_mesh_mode");
+    Outcome r = run("mesher", data("cli/sphere.toml") + " -o " + (dir / "m.cwm").string(), dir);
+    EXPECT_EQ(r.status, 3);
+    EXPECT_THAT(r.err, HasSubstr("not built yet"));
+    EXPECT_FALSE(fs::exists(dir / "m.cwm"));
+}
+
+TEST(Cli, SolverRefusesCaseWithoutFreestream) {
+    const fs::path dir = test::scratch_dir("cli_solver");
+    ContainerWriter mesh(ContainerKind::mesh, 3);
+    const std::vector<double> volume = {1.0};
+    mesh.add_array("volume", volume);
+    mesh.set_metadata("case", "sphere");
+    mesh.write(dir / "mesh.cwm");
+    Outcome r = run("solver",
+                    data("cli/no_freestream.toml") + " --mesh " + (dir / "mesh.cwm").string(), dir);
+    expect_one_line_error(r, "solver", 1);
+    EXPECT_THAT(r.err, HasSubstr("freestream"));
+
+    Outcome other =
+        run("solver",
+            data("casefile/rm1_schedule1.toml") + " --mesh " + (dir / "mesh.cwm").string(), dir);
+    expect_one_line_error(other, "solver", 1);
+    EXPECT_THAT(other.err, HasSubstr("is a mesh of case 'sphere'"));
+
+    Outcome valid =
+        run("solver", data("cli/sphere.toml") + " --mesh " + (dir / "mesh.cwm").string(), dir);
+    EXPECT_EQ(valid.status, 3) << valid.err;
+    EXPECT_THAT(valid.err, HasSubstr("not built yet"));
+    EXPECT_EQ(files_in(dir), 1u); // only the mesh we wrote
+}
+
+TEST(Cli, RemapRefusesTruncatedAndForeignFiles) {
+    const fs::path dir = test::scratch_dir("cli_remap");
+    ContainerWriter mesh(ContainerKind::mesh, 3);
+    const std::vector<double> volume(1000, 1.0);
+    mesh.add_array("volume", volume);
+    mesh.write(dir / "a.cwm");
+    fs::copy_file(dir / "a.cwm", dir / "b.cwm");
+    fs::resize_file(dir / "b.cwm", fs::file_size(dir / "b.cwm") - 100);
+    const fs::path op = dir / "op.cwo";
+    Outcome r =
+        run("remap",
+            (dir / "a.cwm").string() + " " + (dir / "b.cwm").string() + " -o " + op.string(), dir);
+    expect_one_line_error(r, "remap", 1);
+    EXPECT_THAT(r.err, HasSubstr("truncated"));
+    Outcome foreign =
+        run("remap",
+            (dir / "a.cwm").string() + " " + data("geometry/cube.tri") + " -o " + op.string(), dir);
+    expect_one_line_error(foreign, "remap", 1);
+    EXPECT_THAT(foreign.err, HasSubstr("not a cartwheel container"));
+    EXPECT_FALSE(fs::exists(op));
+}
