@@ -23,6 +23,7 @@ message(STATUS "  CARTWHEEL_WERROR=${CARTWHEEL_WERROR} CARTWHEEL_SANITIZE=${CART
 
 include(cmake/Dependencies.cmake)
 include(cmake/Warnings.cmake)
+include(cmake/Stage.cmake)
 
 add_subdirectory(common)
 add_subdirectory(mesher)

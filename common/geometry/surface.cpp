@@ -53,8 +53,12 @@ struct CompensatedSum {
 template <int Dim> double enclosed_volume(const Surface<Dim>& surface, int component) {
     // Relative to a vertex of the surface: the terms stay small when the body sits far from
     // the origin, and the sum of a closed surface does not depend on the origin.
-    if (surface.facets.empty()) return 0.0;
-    const Vec<Dim> origin = surface.vertices[surface.facets.front()[0]];
+    std::size_t first = 0;
+    while (first < surface.facets.size() && component >= 0 &&
+           surface.facet_component[first] != component)
+        ++first;
+    if (first == surface.facets.size()) return 0.0;
+    const Vec<Dim> origin = surface.vertices[surface.facets[first][0]];
     CompensatedSum total;
     for (std::size_t i = 0; i < surface.facets.size(); ++i) {
         if (component >= 0 && surface.facet_component[i] != component) continue;

@@ -2,6 +2,7 @@
 // it and asserts that the one-line InputError names the file and line and the dotted key.
 #include "common/casefile/case.hpp"
 #include "common/core/error.hpp"
+#include "tests/support/input_error.hpp"
 #include "tests/unit/casefile/case_text.hpp"
 
 #include <gtest/gtest.h>
@@ -15,15 +16,7 @@ using test::read_text;
 
 /// Loads `text` (test::write_case) and returns the error message; fails the test if it loads.
 std::string load_error(const std::string& test, const std::string& text) {
-    try {
-        (void)load_case(test::write_case(test, text));
-    } catch (const InputError& e) {
-        const std::string message = e.what();
-        EXPECT_EQ(message.find('\n'), std::string::npos) << "not one line: " << message;
-        return message;
-    }
-    ADD_FAILURE() << "the case loaded";
-    return {};
+    return test::input_error_of([&] { (void)load_case(test::write_case(test, text)); });
 }
 
 /// Asserts "case.toml:LINE: KEY" and `reason` in the message.

@@ -3,6 +3,7 @@
 // peculiar to schedules and tables.
 #include "common/casefile/case.hpp"
 #include "common/core/error.hpp"
+#include "tests/support/input_error.hpp"
 #include "tests/unit/casefile/case_text.hpp"
 
 #include <gtest/gtest.h>
@@ -76,13 +77,7 @@ TEST(CaseVariants, NonDimensionalTimeStep) {
 }
 
 std::string error_of(const std::string& test, const std::string& text) {
-    try {
-        (void)load_case(write_case(test, text));
-    } catch (const InputError& e) {
-        return e.what();
-    }
-    ADD_FAILURE() << "the case loaded";
-    return {};
+    return test::input_error_of([&] { (void)load_case(write_case(test, text)); });
 }
 
 TEST(CaseVariants, TableDeflectionBeyondActuatorLimit) {

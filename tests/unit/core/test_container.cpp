@@ -1,6 +1,7 @@
 #include "common/core/error.hpp"
 #include "common/io/container.hpp"
 
+#include "tests/support/input_error.hpp"
 #include "tests/support/test_paths.hpp"
 
 #include <fstream>
@@ -12,15 +13,6 @@ using namespace cartwheel;
 using ::testing::HasSubstr;
 
 namespace {
-
-std::string error_of(const std::function<void()>& f) {
-    try {
-        f();
-    } catch (const InputError& e) {
-        return e.what();
-    }
-    return "(no error)";
-}
 
 std::filesystem::path write_sample(const std::filesystem::path& dir) {
     ContainerWriter w(ContainerKind::mesh, 3);
@@ -70,28 +62,30 @@ TEST(Container, ContentIdFollowsContents) {
 
 TEST(Container, RefusesWrongKindDimensionAndElementSize) {
     auto path = write_sample(test::scratch_dir("container_kind"));
-    EXPECT_THAT(error_of([&] { ContainerReader(path, ContainerKind::remap_operator); }),
+    EXPECT_THAT(test::input_error_of([&] { ContainerReader(path, ContainerKind::remap_operator); }),
                 HasSubstr("holds a mesh where a remap operator was expected"));
-    EXPECT_THAT(error_of([&] { ContainerReader(path, ContainerKind::mesh, 2); }),
+    EXPECT_THAT(test::input_error_of([&] { ContainerReader(path, ContainerKind::mesh, 2); }),
                 HasSubstr("is 3D where 2D was expected"));
     ContainerReader r(path, ContainerKind::mesh);
-    EXPECT_THAT(error_of([&] { r.array<float>("volume"); }), HasSubstr("8-byte elements"));
-    EXPECT_THAT(error_of([&] { r.bytes("nope"); }), HasSubstr("has no section 'nope'"));
+    EXPECT_THAT(test::input_error_of([&] { r.array<float>("volume"); }),
+                HasSubstr("8-byte elements"));
+    EXPECT_THAT(test::input_error_of([&] { r.bytes("nope"); }), HasSubstr("has no section 'nope'"));
 }
 
 TEST(Container, RefusesWrongMagicAndVersion) {
     auto dir = test::scratch_dir("container_magic");
     auto path = write_sample(dir);
     patch_byte(path, 0, 'X');
-    EXPECT_THAT(error_of([&] { ContainerReader(path, ContainerKind::mesh); }),
+    EXPECT_THAT(test::input_error_of([&] { ContainerReader(path, ContainerKind::mesh); }),
                 HasSubstr("wrong magic"));
     path = write_sample(dir);
     patch_byte(path, 8, 9); // version field
-    EXPECT_THAT(error_of([&] { ContainerReader(path, ContainerKind::mesh); }),
+    EXPECT_THAT(test::input_error_of([&] { ContainerReader(path, ContainerKind::mesh); }),
                 HasSubstr("format version 9"));
     std::ofstream(dir / "text.cwm") << "hello";
-    EXPECT_THAT(error_of([&] { ContainerReader(dir / "text.cwm", ContainerKind::mesh); }),
-                HasSubstr("truncated"));
+    EXPECT_THAT(
+        test::input_error_of([&] { ContainerReader(dir / "text.cwm", ContainerKind::mesh); }),
+        HasSubstr("truncated"));
 }
 
 TEST(Container, RefusesTruncationAndCorruption) {
@@ -99,16 +93,17 @@ TEST(Container, RefusesTruncationAndCorruption) {
     auto path = write_sample(dir);
     const auto size = std::filesystem::file_size(path);
     std::filesystem::resize_file(path, size - 5);
-    EXPECT_THAT(error_of([&] { ContainerReader(path, ContainerKind::mesh); }),
+    EXPECT_THAT(test::input_error_of([&] { ContainerReader(path, ContainerKind::mesh); }),
                 HasSubstr("truncated: section"));
 
     path = write_sample(dir);
     patch_byte(path, static_cast<std::streamoff>(size - 3), 0x55); // inside the last payload
     ContainerReader r(path, ContainerKind::mesh);
-    EXPECT_THAT(error_of([&] { r.verify_all(); }), HasSubstr("checksum mismatch in section"));
+    EXPECT_THAT(test::input_error_of([&] { r.verify_all(); }),
+                HasSubstr("checksum mismatch in section"));
 
     path = write_sample(dir);
     patch_byte(path, 64 + 40, 0x7f); // inside the section table
-    EXPECT_THAT(error_of([&] { ContainerReader(path, ContainerKind::mesh); }),
+    EXPECT_THAT(test::input_error_of([&] { ContainerReader(path, ContainerKind::mesh); }),
                 HasSubstr("section table checksum mismatch"));
 }

@@ -1,4 +1,5 @@
 #include "common/config/toml_table.hpp"
+#include "tests/support/input_error.hpp"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -6,18 +7,7 @@
 using namespace cartwheel;
 using ::testing::HasSubstr;
 
-namespace {
-
-std::string error_of(const std::function<void()>& f) {
-    try {
-        f();
-    } catch (const InputError& e) {
-        return e.what();
-    }
-    return "(no error)";
-}
-
-} // namespace
+namespace {} // namespace
 
 TEST(TomlTable, ReadsTypedValuesWithDefaults) {
     toml::table doc =
@@ -39,7 +29,7 @@ TEST(TomlTable, UnknownKeyNamesKeyAndLine) {
     TomlTable root(doc, "");
     TomlTable a = root.table("a");
     a.number("x");
-    EXPECT_EQ(error_of([&] { a.finish(); }), "case.toml:4: a.typo: unknown key");
+    EXPECT_EQ(test::input_error_of([&] { a.finish(); }), "case.toml:4: a.typo: unknown key");
 }
 
 TEST(TomlTable, RangeAndTypeErrorsNameKeyAndLine) {
@@ -47,32 +37,34 @@ TEST(TomlTable, RangeAndTypeErrorsNameKeyAndLine) {
         TomlTable::parse_text("[freestream]\nmach = -1\ngamma = 'air'\n", "case.toml");
     TomlTable root(doc, "");
     TomlTable f = root.table("freestream");
-    EXPECT_EQ(error_of([&] { f.number("mach", Range::positive()); }),
+    EXPECT_EQ(test::input_error_of([&] { f.number("mach", Range::positive()); }),
               "case.toml:2: freestream.mach = -1: must be > 0");
-    EXPECT_EQ(error_of([&] { f.number("gamma"); }),
+    EXPECT_EQ(test::input_error_of([&] { f.number("gamma"); }),
               "case.toml:3: freestream.gamma = 'air': expected a number, got a string");
-    EXPECT_THAT(error_of([&] { f.number("missing"); }), HasSubstr("missing key 'missing'"));
+    EXPECT_THAT(test::input_error_of([&] { f.number("missing"); }),
+                HasSubstr("missing key 'missing'"));
 }
 
 TEST(TomlTable, ArrayElementsAreChecked) {
     toml::table doc = TomlTable::parse_text("lo = [0, -1, 'x']\nhi = [1, 2]\n", "c.toml");
     TomlTable root(doc, "");
-    EXPECT_EQ(error_of([&] { root.numbers("lo"); }),
+    EXPECT_EQ(test::input_error_of([&] { root.numbers("lo"); }),
               "c.toml:1: lo[2]: expected a number, got a string");
-    EXPECT_EQ(error_of([&] { root.numbers("hi", 3); }), "c.toml:2: hi: expected 3 numbers, got 2");
-    EXPECT_EQ(error_of([&] { root.numbers("hi", 2, Range::at_least(1.5)); }),
+    EXPECT_EQ(test::input_error_of([&] { root.numbers("hi", 3); }),
+              "c.toml:2: hi: expected 3 numbers, got 2");
+    EXPECT_EQ(test::input_error_of([&] { root.numbers("hi", 2, Range::at_least(1.5)); }),
               "c.toml:2: hi[0] = 1: must be >= 1.5");
 }
 
 TEST(TomlTable, ChoicesAndIntegers) {
     toml::table doc = TomlTable::parse_text("mode = 'fast'\nn = 2.5\nm = 30\n", "c.toml");
     TomlTable root(doc, "");
-    EXPECT_THAT(error_of([&] {
+    EXPECT_THAT(test::input_error_of([&] {
                     root.choice("mode", {"steady", "unsteady"});
                 }),
                 HasSubstr("must be one of: steady, unsteady"));
-    EXPECT_THAT(error_of([&] { root.integer("n"); }), HasSubstr("expected an integer"));
-    EXPECT_THAT(error_of([&] { root.integer("m", Range::between(0, 24)); }),
+    EXPECT_THAT(test::input_error_of([&] { root.integer("n"); }), HasSubstr("expected an integer"));
+    EXPECT_THAT(test::input_error_of([&] { root.integer("m", Range::between(0, 24)); }),
                 HasSubstr("c.toml:3: m = 30: must be in [0, 24]"));
 }
 
@@ -82,11 +74,11 @@ TEST(TomlTable, ArrayOfTablesHaveIndexedPaths) {
     auto parts = root.tables("part");
     ASSERT_EQ(parts.size(), 2u);
     parts[1].number("x");
-    EXPECT_EQ(error_of([&] { parts[1].finish(); }), "c.toml:5: part[1].y: unknown key");
+    EXPECT_EQ(test::input_error_of([&] { parts[1].finish(); }), "c.toml:5: part[1].y: unknown key");
 }
 
 TEST(TomlTable, SyntaxErrorNamesLine) {
-    EXPECT_THAT(error_of([] { TomlTable::parse_text("a = 1\nb = = 2\n", "bad.toml"); }),
+    EXPECT_THAT(test::input_error_of([] { TomlTable::parse_text("a = 1\nb = = 2\n", "bad.toml"); }),
                 HasSubstr("bad.toml:2:"));
 }
 

@@ -1,6 +1,7 @@
 // check_surface on polylines (2D): the same checks as in 3D, with segments and vertices.
 #include "common/core/error.hpp"
 #include "common/geometry/checks.hpp"
+#include "tests/support/input_error.hpp"
 #include "tests/unit/geometry/test_shapes.hpp"
 
 #include <cmath>
@@ -15,13 +16,7 @@ namespace {
 using ::testing::HasSubstr;
 
 std::string check_error(const Polyline& s) {
-    try {
-        check_surface(s, "airfoil");
-    } catch (const InputError& e) {
-        return e.what();
-    }
-    ADD_FAILURE() << "check_surface passed";
-    return {};
+    return test::input_error_of([&] { check_surface(s, "airfoil"); });
 }
 
 /// The unit square, counter-clockwise: 4 vertices, 4 segments.

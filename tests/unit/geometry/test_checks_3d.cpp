@@ -3,6 +3,7 @@
 #include "common/core/error.hpp"
 #include "common/geometry/checks.hpp"
 #include "common/geometry/surface_io.hpp"
+#include "tests/support/input_error.hpp"
 #include "tests/support/test_paths.hpp"
 #include "tests/unit/geometry/test_shapes.hpp"
 
@@ -26,13 +27,7 @@ std::filesystem::path data(const std::string& name) {
 }
 
 std::string check_error(const Triangulation& s, const std::string& source = "t.tri") {
-    try {
-        check_surface(s, source);
-    } catch (const InputError& e) {
-        return e.what();
-    }
-    ADD_FAILURE() << "check_surface passed";
-    return {};
+    return test::input_error_of([&] { check_surface(s, source); });
 }
 
 TEST(Checks3d, RealCart3dFilesPass) {

@@ -3,6 +3,7 @@
 #include "common/geometry/polygon_soup_formats.hpp"
 #include "common/geometry/stl_format.hpp"
 #include "common/geometry/surface_io.hpp"
+#include "tests/support/input_error.hpp"
 #include "tests/support/test_paths.hpp"
 #include "tests/unit/geometry/test_shapes.hpp"
 
@@ -19,16 +20,6 @@ using ::testing::HasSubstr;
 
 std::filesystem::path data(const std::string& name) {
     return test::test_data_dir() / "geometry" / name;
-}
-
-template <class F> std::string error_of(F&& f) {
-    try {
-        f();
-    } catch (const InputError& e) {
-        return e.what();
-    }
-    ADD_FAILURE() << "no InputError thrown";
-    return {};
 }
 
 void expect_unit_cube(const Triangulation& s) {
@@ -70,28 +61,30 @@ TEST(StlRead, WeldingIsExactOnly) {
 }
 
 TEST(StlBadInput, QuadFacetNamesFacetAndLine) {
-    const std::string m = error_of([] { read_surface(data("bad_quad_facet.stl")); });
+    const std::string m = test::input_error_of([] { read_surface(data("bad_quad_facet.stl")); });
     EXPECT_THAT(m, HasSubstr("bad_quad_facet.stl: line"));
     EXPECT_THAT(m, HasSubstr("facet 2 has 4 vertices; STL facets are triangles"));
 }
 
 TEST(StlBadInput, TruncatedBinary) {
-    const std::string m = error_of([] { read_surface(data("bad_truncated_binary.stl")); });
+    const std::string m =
+        test::input_error_of([] { read_surface(data("bad_truncated_binary.stl")); });
     EXPECT_THAT(m, HasSubstr("bad_truncated_binary.stl"));
     EXPECT_THAT(m, HasSubstr("does not match the 684 bytes its header declares"));
     // Read as binary on purpose: the triangle that is cut off is named.
     std::ifstream in(data("bad_truncated_binary.stl"), std::ios::binary);
     const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    EXPECT_THAT(error_of([&] { read_stl_binary(bytes, "b.stl", "b"); }),
+    EXPECT_THAT(test::input_error_of([&] { read_stl_binary(bytes, "b.stl", "b"); }),
                 HasSubstr("b.stl: binary STL is truncated: 12 triangles need 684 bytes, the file "
                           "has 454 (triangle 8 is incomplete)"));
 }
 
 TEST(StlBadInput, AsciiSyntax) {
-    EXPECT_THAT(
-        error_of([] { read_stl_ascii("solid a\nfacet normal 0 0 1\nouter lop\n", "a.stl", "a"); }),
-        HasSubstr("a.stl: line 3: expected 'loop', found 'lop'"));
-    EXPECT_THAT(error_of([] { read_stl_ascii("solid a\n", "a.stl", "a"); }),
+    EXPECT_THAT(test::input_error_of([] {
+                    read_stl_ascii("solid a\nfacet normal 0 0 1\nouter lop\n", "a.stl", "a");
+                }),
+                HasSubstr("a.stl: line 3: expected 'loop', found 'lop'"));
+    EXPECT_THAT(test::input_error_of([] { read_stl_ascii("solid a\n", "a.stl", "a"); }),
                 HasSubstr("file ends inside solid 'a'"));
 }
 
@@ -140,7 +133,7 @@ TEST(PolygonSoup, HandWrittenCubes) {
 }
 
 TEST(PolygonSoup, QuadsAreRejectedByNumber) {
-    EXPECT_THAT(error_of([] { read_surface(data("bad_quads.off")); }),
+    EXPECT_THAT(test::input_error_of([] { read_surface(data("bad_quads.off")); }),
                 HasSubstr("bad_quads.off: polygon 1 has 4 vertices; only triangles are accepted"));
 }
 
@@ -155,14 +148,14 @@ TEST(PolygonSoup, UnreadableFileAndIndexRange) {
                "property float z\nelement face 1\nproperty list uchar int vertex_indices\n"
                "end_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n";
     }
-    EXPECT_THAT(error_of([&] { read_surface(dir / "garbage.off"); }),
+    EXPECT_THAT(test::input_error_of([&] { read_surface(dir / "garbage.off"); }),
                 HasSubstr("garbage.off: not a readable off file"));
     // Out-of-range indices: CGAL's OFF and OBJ readers refuse the file themselves; after its
     // PLY reader, our own check names the polygon.
     for (const char* name : {"range.off", "range.obj"})
-        EXPECT_THAT(error_of([&] { read_surface(dir / name); }),
+        EXPECT_THAT(test::input_error_of([&] { read_surface(dir / name); }),
                     HasSubstr(std::string(name) + ": not a readable"));
-    EXPECT_THAT(error_of([&] { read_surface(dir / "range.ply"); }),
+    EXPECT_THAT(test::input_error_of([&] { read_surface(dir / "range.ply"); }),
                 HasSubstr("range.ply: polygon 1: vertex index 7 (0-based) is out of range: the "
                           "file has 3 vertices"));
 }
@@ -186,11 +179,11 @@ TEST(PolygonSoup, RoundTripsAreExact) {
 TEST(SurfaceIo, DispatchErrors) {
     const auto dir = test::scratch_dir("surface_io_dispatch");
     std::ofstream(dir / "x.dat") << "hello\n";
-    EXPECT_THAT(error_of([&] { read_surface(dir / "x.dat"); }),
+    EXPECT_THAT(test::input_error_of([&] { read_surface(dir / "x.dat"); }),
                 HasSubstr("x.dat: unknown surface format"));
-    EXPECT_THAT(error_of([&] { read_surface(dir / "missing.tri"); }),
+    EXPECT_THAT(test::input_error_of([&] { read_surface(dir / "missing.tri"); }),
                 HasSubstr("missing.tri: cannot open for reading"));
-    EXPECT_THAT(error_of([&] { write_surface(dir / "x.vtk", test::make_cube()); }),
+    EXPECT_THAT(test::input_error_of([&] { write_surface(dir / "x.vtk", test::make_cube()); }),
                 HasSubstr("cannot write a surface with extension '.vtk'"));
     // Content detection without a known extension.
     std::filesystem::copy_file(data("cube.b8.tri"), dir / "cube.surface");

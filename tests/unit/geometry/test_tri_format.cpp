@@ -3,6 +3,7 @@
 #include "common/core/error.hpp"
 #include "common/geometry/surface_io.hpp"
 #include "common/geometry/tri_format.hpp"
+#include "tests/support/input_error.hpp"
 #include "tests/support/test_paths.hpp"
 #include "tests/unit/geometry/test_shapes.hpp"
 
@@ -24,17 +25,6 @@ std::filesystem::path data(const std::string& name) {
 }
 std::filesystem::path cart3d(const std::string& name) {
     return test::shared_dir() / "data" / "cart3d" / name;
-}
-
-/// Runs `f`, expects an InputError, returns its message.
-template <class F> std::string error_of(F&& f) {
-    try {
-        f();
-    } catch (const InputError& e) {
-        return e.what();
-    }
-    ADD_FAILURE() << "no InputError thrown";
-    return {};
 }
 
 std::vector<std::int32_t> tags_of(const Triangulation& s) {
@@ -121,42 +111,44 @@ TEST(TriHandWritten, BinaryVariantsDetectedFromMarkers) {
 // --- bad files: each names the file and what is wrong --------------------------------------
 
 TEST(TriBadInput, VertexIndexZeroNamesTriangle) {
-    const std::string m = error_of([] { read_surface(data("bad_index_zero.tri")); });
+    const std::string m = test::input_error_of([] { read_surface(data("bad_index_zero.tri")); });
     EXPECT_THAT(m, HasSubstr("bad_index_zero.tri"));
     EXPECT_THAT(m, HasSubstr("triangle 5: vertex index 0 is out of range 1..8"));
 }
 
 TEST(TriBadInput, VertexIndexAboveCountNamesTriangle) {
-    const std::string m = error_of([] { read_surface(data("bad_index_high.tri")); });
+    const std::string m = test::input_error_of([] { read_surface(data("bad_index_high.tri")); });
     EXPECT_THAT(m, HasSubstr("triangle 12: vertex index 9 is out of range 1..8"));
 }
 
 TEST(TriBadInput, TruncatedTriangles) {
-    const std::string m = error_of([] { read_surface(data("bad_truncated.tri")); });
+    const std::string m = test::input_error_of([] { read_surface(data("bad_truncated.tri")); });
     EXPECT_THAT(m, HasSubstr("bad_truncated.tri: line"));
     EXPECT_THAT(m, HasSubstr("file ends where a vertex index of triangle 12 was expected"));
 }
 
 TEST(TriBadInput, BadNumberNamesLineAndVertex) {
-    const std::string m = error_of([] { read_surface(data("bad_number.tri")); });
+    const std::string m = test::input_error_of([] { read_surface(data("bad_number.tri")); });
     EXPECT_THAT(m,
                 HasSubstr("bad_number.tri: line 4: expected coordinate of vertex 3, found 'one'"));
 }
 
 TEST(TriBadInput, ShortComponentSection) {
-    const std::string m = error_of([] { read_surface(data("bad_components_short.tri")); });
+    const std::string m =
+        test::input_error_of([] { read_surface(data("bad_components_short.tri")); });
     EXPECT_THAT(m, HasSubstr("component tag of triangle 11"));
 }
 
 TEST(TriBadInput, AsciiHeaderAndTrailingGarbage) {
-    EXPECT_THAT(error_of([] { read_tri_ascii("-3 1\n", "x.tri"); }),
+    EXPECT_THAT(test::input_error_of([] { read_tri_ascii("-3 1\n", "x.tri"); }),
                 HasSubstr("x.tri: line 1: the vertex count -3 is out of range"));
-    EXPECT_THAT(error_of([] { read_tri_ascii("3 1 0 5\n", "x.tri"); }),
+    EXPECT_THAT(test::input_error_of([] { read_tri_ascii("3 1 0 5\n", "x.tri"); }),
                 HasSubstr("more than three integers"));
-    EXPECT_THAT(
-        error_of([] { read_tri_ascii("3 1\n0 0 0\n1 0 0\n0 1 0\n1 2 3\n4\nextra\n", "x.tri"); }),
-        HasSubstr("x.tri: line 7: unexpected 'extra'"));
-    EXPECT_THAT(error_of([] { read_tri_ascii("3 1 2\n0 0 0\n1 0 0\n0 1 0\n1 2 3\n", "x.triq"); }),
+    EXPECT_THAT(test::input_error_of(
+                    [] { read_tri_ascii("3 1\n0 0 0\n1 0 0\n0 1 0\n1 2 3\n4\nextra\n", "x.tri"); }),
+                HasSubstr("x.tri: line 7: unexpected 'extra'"));
+    EXPECT_THAT(test::input_error_of(
+                    [] { read_tri_ascii("3 1 2\n0 0 0\n1 0 0\n0 1 0\n1 2 3\n", "x.triq"); }),
                 HasSubstr("declares 2 scalars per vertex"));
 }
 
@@ -202,20 +194,20 @@ TEST(TriBadInput, BinaryTruncationMarkersAndIndices) {
     EXPECT_EQ(read_tri_binary(good.bytes, "t.b4").facet_count(), 1u);
 
     const std::string truncated = good.bytes.substr(0, good.bytes.size() - 6);
-    EXPECT_THAT(error_of([&] { read_tri_binary(truncated, "t.b4"); }),
+    EXPECT_THAT(test::input_error_of([&] { read_tri_binary(truncated, "t.b4"); }),
                 HasSubstr("t.b4: file is truncated: record 3 (triangles) declares 12 bytes"));
 
     std::string bad_marker = good.bytes;
     bad_marker[16 + 4 + 36 + 3] = 7; // vertex record's trailing marker, big-endian low byte
-    EXPECT_THAT(error_of([&] { read_tri_binary(bad_marker, "t.b4"); }),
+    EXPECT_THAT(test::input_error_of([&] { read_tri_binary(bad_marker, "t.b4"); }),
                 HasSubstr("record 2 (vertices): trailing marker 7 does not match the leading "
                           "marker 36"));
 
     const BinaryTri zero = BinaryTri::triangle(false, 0);
-    EXPECT_THAT(error_of([&] { read_tri_binary(zero.bytes, "t.lr4"); }),
+    EXPECT_THAT(test::input_error_of([&] { read_tri_binary(zero.bytes, "t.lr4"); }),
                 HasSubstr("t.lr4: triangle 1: vertex index 0 is out of range 1..3"));
     const BinaryTri high = BinaryTri::triangle(false, 4);
-    EXPECT_THAT(error_of([&] { read_tri_binary(high.bytes, "t.lr4"); }),
+    EXPECT_THAT(test::input_error_of([&] { read_tri_binary(high.bytes, "t.lr4"); }),
                 HasSubstr("triangle 1: vertex index 4 is out of range 1..3"));
 
     BinaryTri wrong_size;
@@ -226,12 +218,12 @@ TEST(TriBadInput, BinaryTruncationMarkersAndIndices) {
     wrong_size.record(20, [&] {
         for (int i = 0; i < 5; ++i) wrong_size.f32(0.f);
     });
-    EXPECT_THAT(error_of([&] { read_tri_binary(wrong_size.bytes, "w.tri"); }),
+    EXPECT_THAT(test::input_error_of([&] { read_tri_binary(wrong_size.bytes, "w.tri"); }),
                 HasSubstr("record 2 (vertices) has 20 bytes; 3 vertices need 36 (4-byte reals) "
                           "or 72"));
 
     std::string trailing = good.bytes + "xyz";
-    EXPECT_THAT(error_of([&] { read_tri_binary(trailing, "t.b4"); }),
+    EXPECT_THAT(test::input_error_of([&] { read_tri_binary(trailing, "t.b4"); }),
                 HasSubstr("file ends where record 4 (component tags) should begin"));
 }
 
@@ -268,7 +260,7 @@ TEST(TriRoundTrip, WriterRefusesSharedTags) {
     Triangulation s = test::make_cube(Vec3::Zero(), 1.0, "a", 1);
     s.append(test::make_cube(Vec3(3, 0, 0), 1.0, "b", 1));
     const auto dir = test::scratch_dir("tri_shared_tags");
-    EXPECT_THAT(error_of([&] { write_tri(dir / "x.tri", s); }),
+    EXPECT_THAT(test::input_error_of([&] { write_tri(dir / "x.tri", s); }),
                 HasSubstr("components 'a' and 'b' share tag 1"));
     EXPECT_FALSE(std::filesystem::exists(dir / "x.tri"));
 }
@@ -277,9 +269,10 @@ TEST(TriRoundTrip, R4WriterRefusesOverflowAndLeavesNoFile) {
     Triangulation s = test::make_cube();
     s.vertices[3].x() = 1e300;
     const auto dir = test::scratch_dir("tri_overflow");
-    EXPECT_THAT(
-        error_of([&] { write_tri(dir / "x.tri", s, TriWriteOptions{TriEncoding::big_endian_r4}); }),
-        HasSubstr("vertex 4: coordinate 1e+300 does not fit a 4-byte real"));
+    EXPECT_THAT(test::input_error_of([&] {
+                    write_tri(dir / "x.tri", s, TriWriteOptions{TriEncoding::big_endian_r4});
+                }),
+                HasSubstr("vertex 4: coordinate 1e+300 does not fit a 4-byte real"));
     EXPECT_TRUE(std::filesystem::is_empty(dir));
 }
 

@@ -4,6 +4,7 @@
 #include "common/geometry/checks.hpp"
 #include "common/shapes/recipe.hpp"
 #include "tests/support/fpe.hpp"
+#include "tests/support/input_error.hpp"
 
 #include <functional>
 #include <string>
@@ -18,30 +19,6 @@ inline ShapeRecipe recipe_from(const std::string& text, const std::string& file 
     toml::table doc = TomlTable::parse_text(text, file);
     TomlTable root(doc, "");
     return parse_shape_recipe(root);
-}
-
-/// The InputError message `f` throws, or "(no error)".
-inline std::string input_error_of(const std::function<void()>& f) {
-    try {
-        f();
-    } catch (const InputError& e) {
-        return e.what();
-    }
-    return "(no error)";
-}
-
-/// Volume of component `c` alone, summed about one of its own vertices: enclosed_volume()
-/// sums about the surface's first vertex, which for a fin 20 D from the nose costs digits.
-inline double component_volume(const Triangulation& t, int c) {
-    Triangulation part;
-    part.vertices = t.vertices;
-    part.components.push_back(t.components.at(static_cast<std::size_t>(c)));
-    for (std::size_t f = 0; f < t.facet_count(); ++f)
-        if (t.facet_component[f] == c) {
-            part.facets.push_back(t.facets[f]);
-            part.facet_component.push_back(0);
-        }
-    return enclosed_volume(part);
 }
 
 /// check_surface passes, with `shells` closed shells, each of positive volume (outward).

@@ -9,7 +9,6 @@
 #include <numbers>
 
 using namespace cartwheel;
-using cartwheel::test::component_volume;
 using cartwheel::test::expect_valid_surface;
 using cartwheel::test::input_error_of;
 
@@ -91,7 +90,7 @@ TEST(Fins, VolumesEqualTheFrustumFormula) {
         const double exact = frustum_volume(f.surface);
         EXPECT_NEAR(fin_volume(f.surface), exact, 1e-15);
         for (int i = 0; i < c.count; ++i)
-            EXPECT_NEAR(component_volume(t, i), exact, 1e-13 * exact) << "fin " << i;
+            EXPECT_NEAR(enclosed_volume(t, i), exact, 1e-13 * exact) << "fin " << i;
         expect_valid_surface(t, c.name, static_cast<std::size_t>(c.count));
     }
 }
@@ -175,7 +174,7 @@ TEST(Canards, PositiveDeflectionIsLeadingEdgeUpAndNoseUp) {
         EXPECT_GT(newtonian_load(t, i).force.z(), 0.0);
     }
     // The volume is unchanged by the rigid deflection.
-    EXPECT_NEAR(component_volume(t, 0), fin_volume(c.surface), 1e-13 * fin_volume(c.surface));
+    EXPECT_NEAR(enclosed_volume(t, 0), fin_volume(c.surface), 1e-13 * fin_volume(c.surface));
     expect_valid_surface(t, "canards", 2);
 }
 

@@ -9,7 +9,6 @@
 #include <cstdio>
 
 using namespace cartwheel;
-using cartwheel::test::component_volume;
 using cartwheel::test::expect_valid_surface;
 
 namespace {
@@ -114,9 +113,9 @@ TEST(Missile, Rm1ComponentsCountsAndExtents) {
         EXPECT_GT(enclosed_volume(t, static_cast<int>(c)), 0.0);
     const double canard = fin_volume(rm1_canards().surface);
     const double tail = fin_volume(rm1_tails().surface);
-    EXPECT_NEAR(component_volume(t, 1), canard, 1e-13 * canard);
-    EXPECT_NEAR(component_volume(t, 2), canard, 1e-13 * canard);
-    for (int i = 3; i < 7; ++i) EXPECT_NEAR(component_volume(t, i), tail, 1e-13 * tail);
+    EXPECT_NEAR(enclosed_volume(t, 1), canard, 1e-13 * canard);
+    EXPECT_NEAR(enclosed_volume(t, 2), canard, 1e-13 * canard);
+    for (int i = 3; i < 7; ++i) EXPECT_NEAR(enclosed_volume(t, i), tail, 1e-13 * tail);
 }
 
 TEST(Missile, RootsStayInsideTheFacetedBodyOverTheActuatorTravel) {
