@@ -1,5 +1,11 @@
-# mesher: case geometry (and, next, the cut-cell mesh builder) + the thin executable.
+# mesher: see docs/mesher.md. One static library per piece (octree, cut cells, surface
+# preparation), the stage library (case geometry, assembly, output) and the thin executable.
+add_subdirectory(octree)
+add_subdirectory(cutcell)
+add_subdirectory(surface)
+
 cartwheel_stage(NAME mesher
   SOURCES
     case_geometry.cpp
-    geometry_commands.cpp)
+    geometry_commands.cpp
+  LIBS cartwheel::mesher_octree cartwheel::mesher_cutcell cartwheel::mesher_surface)

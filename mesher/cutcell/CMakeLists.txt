@@ -1,0 +1,4 @@
+cartwheel_module(NAME mesher_cutcell
+  SOURCES
+    placeholder.cpp
+  PUBLIC_LIBS cartwheel::common)

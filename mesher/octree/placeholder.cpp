@@ -1,0 +1,1 @@
+// replaced by the module's first real source
