@@ -9,13 +9,16 @@
 
 namespace cartwheel {
 
-Progress::Progress(std::string label, std::uint64_t total)
-    : m_label(std::move(label)), m_total(total),
-      m_enabled(total > 0 && ::isatty(STDERR_FILENO) != 0 && verbosity() != Verbosity::quiet),
+Progress::Progress(std::string label, std::uint64_t total, std::FILE* stream)
+    : m_label(std::move(label)), m_stream(stream), m_total(total),
+      m_enabled(total > 0 && ::isatty(::fileno(stream)) != 0 && verbosity() != Verbosity::quiet),
       m_start(std::chrono::steady_clock::now()), m_last_draw(m_start) {}
 
 Progress::~Progress() {
-    if (m_enabled) std::fputs("\r\033[K", stderr);
+    if (m_enabled) {
+        std::fputs("\r\033[K", m_stream);
+        std::fflush(m_stream);
+    }
 }
 
 void Progress::advance(std::uint64_t count) {
@@ -37,9 +40,9 @@ void Progress::draw(std::uint64_t done) {
         const auto left = static_cast<long>(elapsed * (1.0 - fraction) / fraction);
         eta = fmt::format("  {}:{:02d} left", left / 60, left % 60);
     }
-    fmt::print(stderr, "\r\033[K{} {}/{}  {:.1f}%{}", m_label, done, m_total, 100.0 * fraction,
+    fmt::print(m_stream, "\r\033[K{} {}/{}  {:.1f}%{}", m_label, done, m_total, 100.0 * fraction,
                eta);
-    std::fflush(stderr);
+    std::fflush(m_stream);
 }
 
 } // namespace cartwheel

@@ -7,6 +7,7 @@
 #include <atomic>
 #include <chrono>
 #include <cstdint>
+#include <cstdio>
 #include <mutex>
 #include <string>
 
@@ -14,7 +15,8 @@ namespace cartwheel {
 
 class Progress {
   public:
-    Progress(std::string label, std::uint64_t total);
+    /// \param stream where to draw (stderr by default); drawn only if it is a terminal.
+    Progress(std::string label, std::uint64_t total, std::FILE* stream = stderr);
     ~Progress(); ///< clears the line
     Progress(const Progress&) = delete;
     Progress& operator=(const Progress&) = delete;
@@ -25,6 +27,7 @@ class Progress {
   private:
     void draw(std::uint64_t done);
     std::string m_label;
+    std::FILE* m_stream;
     std::uint64_t m_total;
     std::atomic<std::uint64_t> m_done{0};
     bool m_enabled;
