@@ -33,3 +33,13 @@ endfunction()
 
 add_subdirectory(unit)
 add_subdirectory(cli)
+
+# Style: clang-format over every tracked C++ file (skipped where clang-format is absent).
+find_program(CLANG_FORMAT_PROGRAM NAMES clang-format clang-format-14)
+if(CLANG_FORMAT_PROGRAM)
+  add_test(NAME style_clang_format COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-format.sh)
+  set_tests_properties(style_clang_format PROPERTIES LABELS unit
+                       ENVIRONMENT CLANG_FORMAT=${CLANG_FORMAT_PROGRAM})
+else()
+  message(STATUS "  clang-format not found: no style test")
+endif()
