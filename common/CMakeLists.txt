@@ -23,6 +23,7 @@ cartwheel_module(NAME core
     config/toml_table.cpp
     io/atomic_output.cpp
     io/container.cpp
+    mesh/cartesian_mesh.cpp
     io/vtk_output.cpp
     log/log.cpp
     log/progress.cpp

@@ -14,8 +14,8 @@ struct RemapInputs {
     std::uint64_t to_id = 0;   ///< content id of mesh n+1
 };
 
-/// Opens both files as cartwheel meshes (magic, version, kind, checksums of every section)
-/// and checks they have the same dimension. Throws InputError with a one-line reason.
+/// Reads both files as cartwheel meshes (magic, version, kind, checksums of every section,
+/// structural invariants) and checks they have the same dimension. Throws InputError with a one-line reason.
 RemapInputs validate_remap_inputs(const std::filesystem::path& from,
                                   const std::filesystem::path& to);
 

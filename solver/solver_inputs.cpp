@@ -1,7 +1,7 @@
 #include "solver/solver_inputs.hpp"
 
 #include "common/core/error.hpp"
-#include "common/io/container.hpp"
+#include "common/mesh/cartesian_mesh.hpp"
 
 #include <fmt/format.h>
 
@@ -10,9 +10,8 @@ namespace cartwheel {
 SolverInputs validate_solver_inputs(const std::filesystem::path& case_file,
                                     const std::filesystem::path& mesh_file) {
     SolverInputs inputs{load_case(case_file), mesh_file};
-    const ContainerReader mesh(mesh_file, ContainerKind::mesh, inputs.c.info.dimension);
-    mesh.verify_all();
-    const std::string mesh_case = mesh.metadata("case");
+    const std::string mesh_case = inputs.c.info.dimension == 3 ? read_mesh<3>(mesh_file).case_name
+                                                               : read_mesh<2>(mesh_file).case_name;
     if (!mesh_case.empty() && mesh_case != inputs.c.info.name)
         throw InputError(fmt::format("{}: is a mesh of case '{}', not of '{}' ({})",
                                      mesh_file.string(), mesh_case, inputs.c.info.name,

@@ -15,9 +15,8 @@ struct SolverInputs {
     std::filesystem::path mesh;
 };
 
-/// Loads the case (every key checked) and opens the mesh as a cartwheel mesh of the case's
-/// dimension with every section's checksum verified; a mesh whose metadata names another
-/// case is refused. Throws InputError with a one-line reason.
+/// Loads the case (every key checked) and reads the mesh (a cartwheel mesh of the case's
+/// dimension, checksums verified, structure checked); a mesh of another case is refused. Throws InputError with a one-line reason.
 SolverInputs validate_solver_inputs(const std::filesystem::path& case_file,
                                     const std::filesystem::path& mesh_file);
 

@@ -2,6 +2,7 @@
 // DESIGN.md: --help describes real options; bad input exits non-zero with one line on stderr
 // naming what is wrong, and leaves no output file.
 #include "common/io/container.hpp"
+#include "common/mesh/cartesian_mesh.hpp"
 #include "tests/support/test_paths.hpp"
 
 #include <algorithm>
@@ -19,6 +20,22 @@ using ::testing::HasSubstr;
 using ::testing::StartsWith;
 
 namespace {
+
+/// A one-cell 3D mesh of case `name` (structurally valid, geometry trivial).
+void write_one_cell_mesh(const fs::path& path, const std::string& name) {
+    CartesianMesh<3> m;
+    m.lo = {-4.0, -4.0, -4.0};
+    m.hi = {4.0, 4.0, 4.0};
+    m.root_cells = {1, 1, 1};
+    m.morton = {0};
+    m.level = {0};
+    m.region = {0};
+    m.flags = {0};
+    m.volume = {512.0};
+    m.centroid = {{{0.0, 0.0, 0.0}}};
+    m.case_name = name;
+    write_mesh(path, m);
+}
 
 struct Outcome {
     int status = -1;
@@ -175,11 +192,7 @@ TEST(Cli, MesherMeshModeSaysPlainlyItIsNotBuilt) {
 
 TEST(Cli, SolverRefusesCaseWithoutFreestream) {
     const fs::path dir = test::scratch_dir("cli_solver");
-    ContainerWriter mesh(ContainerKind::mesh, 3);
-    const std::vector<double> volume = {1.0};
-    mesh.add_array("volume", volume);
-    mesh.set_metadata("case", "sphere");
-    mesh.write(dir / "mesh.cwm");
+    write_one_cell_mesh(dir / "mesh.cwm", "sphere");
     Outcome r = run("solver",
                     data("cli/no_freestream.toml") + " --mesh " + (dir / "mesh.cwm").string(), dir);
     expect_one_line_error(r, "solver", 1);
@@ -200,10 +213,7 @@ TEST(Cli, SolverRefusesCaseWithoutFreestream) {
 
 TEST(Cli, RemapRefusesTruncatedAndForeignFiles) {
     const fs::path dir = test::scratch_dir("cli_remap");
-    ContainerWriter mesh(ContainerKind::mesh, 3);
-    const std::vector<double> volume(1000, 1.0);
-    mesh.add_array("volume", volume);
-    mesh.write(dir / "a.cwm");
+    write_one_cell_mesh(dir / "a.cwm", "sphere");
     fs::copy_file(dir / "a.cwm", dir / "b.cwm");
     fs::resize_file(dir / "b.cwm", fs::file_size(dir / "b.cwm") - 100);
     const fs::path op = dir / "op.cwo";
@@ -217,5 +227,13 @@ TEST(Cli, RemapRefusesTruncatedAndForeignFiles) {
             (dir / "a.cwm").string() + " " + data("geometry/cube.tri") + " -o " + op.string(), dir);
     expect_one_line_error(foreign, "remap", 1);
     EXPECT_THAT(foreign.err, HasSubstr("not a cartwheel container"));
+    EXPECT_FALSE(fs::exists(op));
+
+    write_one_cell_mesh(dir / "c.cwm", "sphere");
+    Outcome valid =
+        run("remap",
+            (dir / "a.cwm").string() + " " + (dir / "c.cwm").string() + " -o " + op.string(), dir);
+    EXPECT_EQ(valid.status, 3) << valid.err;
+    EXPECT_THAT(valid.err, HasSubstr("not built yet"));
     EXPECT_FALSE(fs::exists(op));
 }

@@ -1,0 +1,176 @@
+#include "common/mesh/cartesian_mesh.hpp"
+
+#include "common/core/error.hpp"
+#include "common/io/container.hpp"
+
+#include <cmath>
+
+#include <fmt/format.h>
+
+namespace cartwheel {
+
+namespace {
+
+std::string component_names_text(const std::vector<Component>& components) {
+    std::string text;
+    for (const Component& c : components) text += c.name + "\n";
+    return text;
+}
+
+template <class T> bool all_positive(const std::vector<T>& values) {
+    for (const T& v : values)
+        if (!(std::isfinite(v) && v > 0)) return false;
+    return true;
+}
+
+} // namespace
+
+template <int Dim> std::string check_mesh(const CartesianMesh<Dim>& m) {
+    const std::size_t n = m.volume.size();
+    if (m.morton.size() != n || m.level.size() != n || m.region.size() != n ||
+        m.flags.size() != n || m.centroid.size() != n)
+        return fmt::format("cell arrays disagree in size ({} volumes, {} keys)", n,
+                           m.morton.size());
+    const std::size_t f = m.face_area.size();
+    if (m.face_cells.size() != f || m.face_axis.size() != f || m.face_centroid.size() != f)
+        return fmt::format("face arrays disagree in size ({} areas)", f);
+    const std::size_t w = m.wall_area.size();
+    if (m.wall_cell.size() != w || m.wall_component.size() != w || m.wall_centroid.size() != w)
+        return fmt::format("wall arrays disagree in size ({} pieces)", w);
+    for (int a = 0; a < Dim; ++a)
+        if (!(m.hi[a] > m.lo[a]) || m.root_cells[a] < 1) return "invalid grid box";
+    if (!all_positive(m.volume)) return "a control volume is not positive";
+    if (!all_positive(m.face_area)) return "a face area is not positive";
+    for (std::size_t i = 0; i < f; ++i) {
+        const auto [owner, neighbour] = m.face_cells[i];
+        if (owner < 0 || static_cast<std::size_t>(owner) >= n ||
+            neighbour >= static_cast<std::int32_t>(n) || neighbour < -2 * Dim ||
+            m.face_axis[i] >= Dim)
+            return fmt::format("face {} has invalid cells ({}, {}) or axis", i, owner, neighbour);
+    }
+    for (std::size_t i = 0; i < w; ++i)
+        if (m.wall_cell[i] < 0 || static_cast<std::size_t>(m.wall_cell[i]) >= n ||
+            m.wall_component[i] < 0 ||
+            static_cast<std::size_t>(m.wall_component[i]) >= m.components.size())
+            return fmt::format("wall piece {} has an invalid cell or component", i);
+    if (m.coarse_volume.size() != m.parent.size()) return "multigrid arrays disagree";
+    std::size_t fine = n;
+    const std::vector<double>* fine_volume = &m.volume;
+    for (std::size_t k = 0; k < m.parent.size(); ++k) {
+        const auto& parent = m.parent[k];
+        const auto& coarse = m.coarse_volume[k];
+        if (parent.size() != fine) return fmt::format("multigrid level {}: parent count", k + 1);
+        std::vector<double> sum(coarse.size(), 0.0);
+        for (std::size_t i = 0; i < fine; ++i) {
+            if (parent[i] < 0 || static_cast<std::size_t>(parent[i]) >= coarse.size())
+                return fmt::format("multigrid level {}: parent out of range", k + 1);
+            sum[static_cast<std::size_t>(parent[i])] += (*fine_volume)[i];
+        }
+        for (std::size_t c = 0; c < coarse.size(); ++c)
+            if (!(std::abs(sum[c] - coarse[c]) <= 1e-12 * coarse[c]))
+                return fmt::format("multigrid level {}: cell {} volume {} is not the sum of its "
+                                   "children's ({})",
+                                   k + 1, c, coarse[c], sum[c]);
+        fine = coarse.size();
+        fine_volume = &coarse;
+    }
+    return {};
+}
+
+template <int Dim>
+std::uint64_t write_mesh(const std::filesystem::path& path, const CartesianMesh<Dim>& m) {
+    if (const std::string problem = check_mesh(m); !problem.empty())
+        throw std::invalid_argument("write_mesh: " + problem);
+    ContainerWriter w(ContainerKind::mesh, Dim);
+    w.set_metadata("case", m.case_name);
+    w.set_metadata("step", std::to_string(m.step));
+    w.set_metadata("time_s", fmt::format("{}", m.time_s));
+    const std::array<Coords<Dim>, 2> box{m.lo, m.hi};
+    w.add_array("grid.box", std::span<const Coords<Dim>>(box));
+    w.add_array("grid.root_cells", std::span<const std::int32_t>(m.root_cells));
+    w.add_array("cell.morton", m.morton);
+    w.add_array("cell.level", m.level);
+    w.add_array("cell.region", m.region);
+    w.add_array("cell.flags", m.flags);
+    w.add_array("cell.volume", m.volume);
+    w.add_array("cell.centroid", m.centroid);
+    w.add_array("face.cells", m.face_cells);
+    w.add_array("face.axis", m.face_axis);
+    w.add_array("face.area", m.face_area);
+    w.add_array("face.centroid", m.face_centroid);
+    w.add_array("wall.cell", m.wall_cell);
+    w.add_array("wall.component", m.wall_component);
+    w.add_array("wall.area", m.wall_area);
+    w.add_array("wall.centroid", m.wall_centroid);
+    std::vector<std::int32_t> tags;
+    for (const Component& c : m.components) tags.push_back(c.tag);
+    const std::string names = component_names_text(m.components);
+    w.add_array("component.tag", tags);
+    w.add_bytes("component.names", std::as_bytes(std::span(names.data(), names.size())));
+    for (std::size_t k = 0; k < m.parent.size(); ++k) {
+        w.add_array(fmt::format("mg.{}.parent", k + 1), m.parent[k]);
+        w.add_array(fmt::format("mg.{}.volume", k + 1), m.coarse_volume[k]);
+    }
+    return w.write(path);
+}
+
+template <int Dim> CartesianMesh<Dim> read_mesh(const std::filesystem::path& path) {
+    const ContainerReader r(path, ContainerKind::mesh, Dim);
+    CartesianMesh<Dim> m;
+    m.case_name = r.metadata("case");
+    const auto box = r.array<Coords<Dim>>("grid.box");
+    const auto roots = r.array<std::int32_t>("grid.root_cells");
+    if (box.size() != 2 || roots.size() != static_cast<std::size_t>(Dim))
+        throw InputError(fmt::format("{}: invalid grid section", path.string()));
+    m.lo = box[0];
+    m.hi = box[1];
+    for (int a = 0; a < Dim; ++a) m.root_cells[a] = roots[static_cast<std::size_t>(a)];
+    try {
+        m.step = std::stoll(r.metadata("step"));
+        m.time_s = std::stod(r.metadata("time_s"));
+    } catch (const std::exception&) {
+        throw InputError(fmt::format("{}: missing or invalid step/time metadata", path.string()));
+    }
+    m.morton = r.array<std::uint64_t>("cell.morton");
+    m.level = r.array<std::uint8_t>("cell.level");
+    m.region = r.array<std::uint8_t>("cell.region");
+    m.flags = r.array<std::uint8_t>("cell.flags");
+    m.volume = r.array<double>("cell.volume");
+    m.centroid = r.array<Coords<Dim>>("cell.centroid");
+    m.face_cells = r.array<std::array<std::int32_t, 2>>("face.cells");
+    m.face_axis = r.array<std::uint8_t>("face.axis");
+    m.face_area = r.array<double>("face.area");
+    m.face_centroid = r.array<Coords<Dim>>("face.centroid");
+    m.wall_cell = r.array<std::int32_t>("wall.cell");
+    m.wall_component = r.array<std::int32_t>("wall.component");
+    m.wall_area = r.array<Coords<Dim>>("wall.area");
+    m.wall_centroid = r.array<Coords<Dim>>("wall.centroid");
+    const auto tags = r.array<std::int32_t>("component.tag");
+    const auto raw = r.bytes("component.names");
+    std::string names(reinterpret_cast<const char*>(raw.data()), raw.size());
+    std::size_t start = 0;
+    for (std::int32_t tag : tags) {
+        const std::size_t end = names.find('\n', start);
+        if (end == std::string::npos)
+            throw InputError(
+                fmt::format("{}: component names do not match the tags", path.string()));
+        m.components.push_back({tag, names.substr(start, end - start)});
+        start = end + 1;
+    }
+    for (std::size_t k = 1; r.has(fmt::format("mg.{}.parent", k)); ++k) {
+        m.parent.push_back(r.array<std::int32_t>(fmt::format("mg.{}.parent", k)));
+        m.coarse_volume.push_back(r.array<double>(fmt::format("mg.{}.volume", k)));
+    }
+    if (const std::string problem = check_mesh(m); !problem.empty())
+        throw InputError(fmt::format("{}: inconsistent mesh: {}", path.string(), problem));
+    return m;
+}
+
+template std::string check_mesh(const CartesianMesh<2>&);
+template std::string check_mesh(const CartesianMesh<3>&);
+template std::uint64_t write_mesh(const std::filesystem::path&, const CartesianMesh<2>&);
+template std::uint64_t write_mesh(const std::filesystem::path&, const CartesianMesh<3>&);
+template CartesianMesh<2> read_mesh(const std::filesystem::path&);
+template CartesianMesh<3> read_mesh(const std::filesystem::path&);
+
+} // namespace cartwheel
