@@ -15,7 +15,8 @@ struct RemapInputs {
 };
 
 /// Reads both files as cartwheel meshes (magic, version, kind, checksums of every section,
-/// structural invariants) and checks they have the same dimension. Throws InputError with a one-line reason.
+/// structural invariants) and checks they have the same dimension. Throws InputError with a
+/// one-line reason.
 RemapInputs validate_remap_inputs(const std::filesystem::path& from,
                                   const std::filesystem::path& to);
 

@@ -16,7 +16,8 @@ struct SolverInputs {
 };
 
 /// Loads the case (every key checked) and reads the mesh (a cartwheel mesh of the case's
-/// dimension, checksums verified, structure checked); a mesh of another case is refused. Throws InputError with a one-line reason.
+/// dimension, checksums verified, structure checked); a mesh of another case is refused. Throws
+/// InputError with a one-line reason.
 SolverInputs validate_solver_inputs(const std::filesystem::path& case_file,
                                     const std::filesystem::path& mesh_file);
 
