@@ -6,6 +6,7 @@ add_subdirectory(surface)
 
 cartwheel_stage(NAME mesher
   SOURCES
+    agglomerate.cpp
     case_geometry.cpp
     geometry_commands.cpp
   LIBS cartwheel::mesher_octree cartwheel::mesher_cutcell cartwheel::mesher_surface)

@@ -1,4 +1,6 @@
-# unit tests of the mesher's pieces (one subfolder each)
+# unit tests of the mesher: its stage library here, its pieces in the subfolders
+cartwheel_add_test(NAME test_mesher SOURCES test_agglomerate.cpp LABELS unit
+                   LIBRARIES cartwheel::mesher)
 add_subdirectory(octree)
 add_subdirectory(cutcell)
 add_subdirectory(surface)
