@@ -14,7 +14,11 @@
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkStringArray.h>
+#include <vtkUnstructuredGrid.h>
 #include <vtkXMLPolyDataWriter.h>
+#include <vtkXMLUnstructuredGridWriter.h>
+
+#include <unordered_map>
 
 namespace cartwheel {
 
@@ -79,6 +83,73 @@ template <int Dim> void write_surface_vtp(const std::filesystem::path& path,
     });
 }
 
+template <int Dim> void write_box_cells_vtu(const std::filesystem::path& path,
+                                            const std::vector<std::array<double, Dim>>& lo,
+                                            const std::vector<std::array<double, Dim>>& hi,
+                                            const std::vector<CellField>& fields) {
+    if (lo.size() != hi.size()) throw std::invalid_argument("write_box_cells_vtu: lo/hi sizes");
+    using Point = std::array<double, 3>;
+    struct PointHash {
+        std::size_t operator()(const Point& p) const {
+            std::size_t h = 0;
+            for (double x : p) h = h * 1000003u ^ std::hash<double>{}(x);
+            return h;
+        }
+    };
+    std::unordered_map<Point, vtkIdType, PointHash> index;
+    index.reserve(lo.size() * 2);
+    vtkNew<vtkPoints> points;
+    points->SetDataTypeToDouble();
+    auto point_id = [&](const Point& p) {
+        auto [it, fresh] = index.emplace(p, static_cast<vtkIdType>(index.size()));
+        if (fresh) points->InsertNextPoint(p[0], p[1], p[2]);
+        return it->second;
+    };
+    vtkNew<vtkUnstructuredGrid> grid;
+    grid->Allocate(static_cast<vtkIdType>(lo.size()));
+    constexpr int corners = 1 << Dim;
+    for (std::size_t c = 0; c < lo.size(); ++c) {
+        vtkIdType ids[corners];
+        // VTK's voxel/pixel corner order is the bit order x, y, z (x fastest).
+        for (int k = 0; k < corners; ++k) {
+            Point p{0.0, 0.0, 0.0};
+            for (int a = 0; a < Dim; ++a)
+                p[static_cast<std::size_t>(a)] = (k >> a) & 1 ? hi[c][static_cast<std::size_t>(a)]
+                                                              : lo[c][static_cast<std::size_t>(a)];
+            ids[k] = point_id(p);
+        }
+        grid->InsertNextCell(Dim == 3 ? VTK_VOXEL : VTK_PIXEL, corners, ids);
+    }
+    grid->SetPoints(points);
+    for (const CellField& field : fields) {
+        if (field.values.size() != lo.size())
+            throw std::invalid_argument("cell field " + field.name + " has the wrong size");
+        vtkNew<vtkDoubleArray> array;
+        array->SetName(field.name.c_str());
+        array->SetNumberOfTuples(static_cast<vtkIdType>(lo.size()));
+        for (std::size_t i = 0; i < lo.size(); ++i)
+            array->SetValue(static_cast<vtkIdType>(i), field.values[i]);
+        grid->GetCellData()->AddArray(array);
+    }
+    write_atomically(path, [&](const std::filesystem::path& tmp) {
+        vtkNew<vtkXMLUnstructuredGridWriter> writer;
+        writer->SetFileName(tmp.c_str());
+        writer->SetInputData(grid);
+        writer->SetDataModeToAppended();
+        writer->SetCompressorTypeToZLib();
+        if (writer->Write() != 1)
+            throw InputError(fmt::format("{}: VTK could not write the file", path.string()));
+    });
+}
+
+template void write_box_cells_vtu<2>(const std::filesystem::path&,
+                                     const std::vector<std::array<double, 2>>&,
+                                     const std::vector<std::array<double, 2>>&,
+                                     const std::vector<CellField>&);
+template void write_box_cells_vtu<3>(const std::filesystem::path&,
+                                     const std::vector<std::array<double, 3>>&,
+                                     const std::vector<std::array<double, 3>>&,
+                                     const std::vector<CellField>&);
 template void write_surface_vtp(const std::filesystem::path&, const Surface<2>&,
                                 const std::vector<FacetField>&);
 template void write_surface_vtp(const std::filesystem::path&, const Surface<3>&,

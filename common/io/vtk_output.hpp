@@ -5,6 +5,7 @@
 
 #include "common/geometry/surface.hpp"
 
+#include <array>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -25,5 +26,20 @@ struct FacetField {
 template <int Dim> void write_surface_vtp(const std::filesystem::path& path,
                                           const Surface<Dim>& surface,
                                           const std::vector<FacetField>& fields = {});
+
+/// A per-cell data array for write_box_cells_vtu.
+struct CellField {
+    std::string name;
+    std::vector<double> values; ///< one per cell
+};
+
+/// Writes axis-aligned boxes as a .vtu of voxels (3D) or pixels (2D, z = 0) with cell arrays
+/// `fields`. Corners with bit-identical coordinates are shared, so a mesh whose cells share
+/// their grid lines exactly comes out as one connected grid. Atomic; throws InputError if
+/// the file cannot be written.
+template <int Dim> void write_box_cells_vtu(const std::filesystem::path& path,
+                                            const std::vector<std::array<double, Dim>>& lo,
+                                            const std::vector<std::array<double, Dim>>& hi,
+                                            const std::vector<CellField>& fields);
 
 } // namespace cartwheel

@@ -33,3 +33,24 @@ TEST(VtkOutput, SurfaceReadsBackInVtk) {
     EXPECT_EQ(tags->GetTuple1(3), 5.0);
     ASSERT_NE(poly->GetCellData()->GetArray("area"), nullptr);
 }
+
+#include <vtkUnstructuredGrid.h>
+#include <vtkXMLUnstructuredGridReader.h>
+
+TEST(VtkOutput, BoxCellsShareCornersAndReadBack) {
+    test::FpeTrapsOff traps;
+    // A level-0 cell beside two level-1 cells (2D): 3 pixels, 8 distinct corners.
+    const std::vector<std::array<double, 2>> lo = {{0.0, 0.0}, {1.0, 0.0}, {1.0, 0.5}};
+    const std::vector<std::array<double, 2>> hi = {{1.0, 1.0}, {1.5, 0.5}, {1.5, 1.0}};
+    const auto path = test::scratch_dir("vtk_cells") / "cells.vtu";
+    write_box_cells_vtu<2>(path, lo, hi, {{"level", {0.0, 1.0, 1.0}}});
+    vtkNew<vtkXMLUnstructuredGridReader> reader;
+    reader->SetFileName(path.c_str());
+    reader->Update();
+    vtkUnstructuredGrid* grid = reader->GetOutput();
+    EXPECT_EQ(grid->GetNumberOfCells(), 3);
+    EXPECT_EQ(grid->GetNumberOfPoints(), 8);
+    ASSERT_NE(grid->GetCellData()->GetArray("level"), nullptr);
+    EXPECT_EQ(grid->GetCellData()->GetArray("level")->GetTuple1(2), 1.0);
+    EXPECT_EQ(grid->GetCellType(0), VTK_PIXEL);
+}
