@@ -1,0 +1,187 @@
+// surface_union: the dimension-independent part (which shells overlap, grouping into
+// operands, assembly, checks, log). The Boolean itself is in union_2d.cpp / union_3d.cpp.
+#include "mesher/surface/union.hpp"
+
+#include "common/core/error.hpp"
+#include "common/geometry/checks.hpp"
+#include "mesher/surface/fp_environment.hpp"
+#include "mesher/surface/shells.hpp"
+#include "mesher/surface/union_boolean.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <numeric>
+#include <set>
+#include <string>
+
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+namespace cartwheel {
+
+namespace {
+
+constexpr const char* facets_word(int dim) { return dim == 3 ? "triangles" : "segments"; }
+
+/// "'body', 'tail_1'": the components present in `shell_list`.
+template <int Dim> std::string component_names(const Surface<Dim>& s, const ShellSet<Dim>& shells,
+                                               const std::vector<std::int32_t>& shell_list) {
+    std::set<std::int32_t> comps;
+    for (std::int32_t sh : shell_list)
+        for (std::int32_t f : shells.shell_facets[sh]) comps.insert(s.facet_component[f]);
+    std::string text;
+    for (std::int32_t c : comps) {
+        if (!text.empty()) text += ", ";
+        text += fmt::format("'{}'", s.components[c].name);
+    }
+    return text;
+}
+
+/// Appends `part` (same components table as `out`) to `out`.
+template <int Dim> void append_part(Surface<Dim>& out, const Surface<Dim>& part) {
+    const auto offset = static_cast<std::int32_t>(out.vertices.size());
+    out.vertices.insert(out.vertices.end(), part.vertices.begin(), part.vertices.end());
+    for (auto f : part.facets) {
+        for (auto& v : f) v += offset;
+        out.facets.push_back(f);
+    }
+    out.facet_component.insert(out.facet_component.end(), part.facet_component.begin(),
+                               part.facet_component.end());
+}
+
+/// Splits the shells of a group into operands: shells of one batch pairwise do not overlap,
+/// so each batch is one valid CGAL operand and the group needs (batches - 1) Booleans (RM-1:
+/// the body, then all seven fins at once). Greedy colouring, largest shells first, so a body
+/// with many fins is alone in the first batch.
+template <int Dim> std::vector<std::vector<std::int32_t>>
+operand_batches(const ShellSet<Dim>& shells, std::vector<std::int32_t> group,
+                const std::vector<std::vector<std::int32_t>>& neighbours) {
+    std::stable_sort(group.begin(), group.end(), [&](std::int32_t a, std::int32_t b) {
+        return shells.shell_facets[a].size() > shells.shell_facets[b].size();
+    });
+    std::vector<std::vector<std::int32_t>> batches;
+    std::vector<std::int32_t> batch_of(shells.size(), -1);
+    for (std::int32_t sh : group) {
+        std::size_t k = 0;
+        for (;; ++k) {
+            bool clash = false;
+            for (std::int32_t other : neighbours[sh])
+                if (batch_of[other] == static_cast<std::int32_t>(k)) clash = true;
+            if (!clash) break;
+        }
+        if (k == batches.size()) batches.emplace_back();
+        batches[k].push_back(sh);
+        batch_of[sh] = static_cast<std::int32_t>(k);
+    }
+    return batches;
+}
+
+/// Removes the shells of negative enclosed volume (sealed voids) from `merged`; returns how
+/// many were removed.
+template <int Dim> std::size_t drop_voids(Surface<Dim>& merged) {
+    const ShellSet<Dim> parts = find_shells(merged);
+    std::vector<std::int32_t> kept;
+    std::size_t voids = 0;
+    for (const auto& facets : parts.shell_facets) {
+        if (enclosed_volume(extract_facets(merged, facets)) < 0.0) {
+            ++voids;
+            continue;
+        }
+        kept.insert(kept.end(), facets.begin(), facets.end());
+    }
+    if (voids > 0) {
+        std::sort(kept.begin(), kept.end());
+        merged = extract_facets(merged, kept);
+    }
+    return voids;
+}
+
+} // namespace
+
+template <int Dim> Surface<Dim> surface_union(const Surface<Dim>& surface) {
+    const auto start = std::chrono::steady_clock::now();
+    const ShellSet<Dim> shells = find_shells(surface);
+    const auto n = static_cast<std::int32_t>(shells.size());
+    surface_detail::ShellBoolean<Dim> boolean(surface, shells);
+
+    // Overlap graph: boxes first (cheap), CGAL's exact test only where the boxes meet.
+    std::vector<std::vector<std::int32_t>> neighbours(static_cast<std::size_t>(n));
+    std::vector<std::int32_t> group_of(static_cast<std::size_t>(n));
+    std::iota(group_of.begin(), group_of.end(), 0);
+    const auto root = [&](std::int32_t i) {
+        while (group_of[i] != i) i = group_of[i];
+        return i;
+    };
+    for (std::int32_t a = 0; a < n; ++a)
+        for (std::int32_t b = a + 1; b < n; ++b) {
+            if (!boxes_overlap(shells.shell_bounds[a], shells.shell_bounds[b])) continue;
+            if (!boolean.overlap(a, b)) continue;
+            neighbours[a].push_back(b);
+            neighbours[b].push_back(a);
+            const std::int32_t ra = root(a), rb = root(b);
+            group_of[std::max(ra, rb)] = std::min(ra, rb);
+        }
+    std::vector<std::vector<std::int32_t>> groups(static_cast<std::size_t>(n));
+    for (std::int32_t sh = 0; sh < n; ++sh) groups[root(sh)].push_back(sh);
+
+    std::vector<std::int32_t> unchanged_facets;
+    std::vector<std::vector<std::int32_t>> merged_groups;
+    for (const auto& g : groups) {
+        if (g.size() == 1)
+            unchanged_facets.insert(unchanged_facets.end(), shells.shell_facets[g[0]].begin(),
+                                    shells.shell_facets[g[0]].end());
+        else if (g.size() > 1)
+            merged_groups.push_back(g);
+    }
+    if (merged_groups.empty()) {
+        spdlog::info("surface union: {} shell(s), none overlaps another: surface unchanged", n);
+        return surface;
+    }
+    std::sort(unchanged_facets.begin(), unchanged_facets.end());
+    Surface<Dim> out = extract_facets(surface, unchanged_facets);
+
+    for (const auto& group : merged_groups) {
+        const auto batches = operand_batches(shells, group, neighbours);
+        const auto boolean_start = std::chrono::steady_clock::now();
+        surface_detail::MergedShells<Dim> merged = boolean.unite(batches);
+        const auto check_start = std::chrono::steady_clock::now();
+        const std::string names = component_names(surface, shells, group);
+        if (!merged.manifold)
+            throw InputError(fmt::format(
+                "surface union of components {}: the union is not a manifold surface (shells "
+                "touch along an edge or at a single point); move them apart or make them overlap",
+                names));
+        const std::size_t voids = drop_voids(merged.surface);
+        try {
+            surface_detail::ScopedLibraryFpEnv fp(surface_detail::Denormals::keep);
+            check_surface(merged.surface, "surface union");
+        } catch (const InputError& e) {
+            throw InputError(fmt::format(
+                "surface union of components {}: the result, after rounding its {} new vertices "
+                "to double, is invalid: {}",
+                names, merged.new_vertices, e.what()));
+        }
+        const auto check_end = std::chrono::steady_clock::now();
+        std::size_t input_facets = 0;
+        for (std::int32_t sh : group) input_facets += shells.shell_facets[sh].size();
+        spdlog::info("surface union: merged {} overlapping shells (components {}) in {} "
+                     "Boolean(s): {} {} -> {}, {} new vertices on the intersection curves "
+                     "(rounded to double){}; Boolean {:.2f} s, check after rounding {:.2f} s",
+                     group.size(), names, batches.size() - 1, input_facets, facets_word(Dim),
+                     merged.surface.facets.size(), merged.new_vertices,
+                     voids > 0 ? fmt::format(", {} enclosed void(s) dropped", voids) : "",
+                     std::chrono::duration<double>(check_start - boolean_start).count(),
+                     std::chrono::duration<double>(check_end - check_start).count());
+        append_part(out, merged.surface);
+    }
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    spdlog::info("surface union: {} shells -> {} {} in {:.2f} s", n, out.facets.size(),
+                 facets_word(Dim), seconds);
+    return out;
+}
+
+template Surface<2> surface_union(const Surface<2>&);
+template Surface<3> surface_union(const Surface<3>&);
+
+} // namespace cartwheel

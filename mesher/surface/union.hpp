@@ -1,0 +1,44 @@
+#pragma once
+/// \file
+/// Step 2 of the mesher (docs/mesher.md): the wetted surface of the union of a case's closed
+/// shells. Canard and tail roots buried in the body, or any two components that overlap,
+/// become one closed, non-self-intersecting surface; after this step only the surface that
+/// bounds the fluid exists.
+///
+/// Conventions (surface.hpp): outward orientation, components by index. Every output facet
+/// lies on one input facet and carries that facet's component index; the `components` table
+/// is copied unchanged.
+///
+/// What happens to each shell:
+/// - shells that overlap no other shell (boxes apart, or CGAL finds neither a surface
+///   intersection nor containment) are copied bit for bit (same coordinates, same facet
+///   order and orientation; vertices renumbered only if the input had unused ones);
+/// - each group of transitively overlapping shells is replaced by the boundary of the union
+///   of their volumes: CGAL Polygon Mesh Processing corefinement in 3D, CGAL's 2D regularised
+///   Boolean set operations (Polygon_set_2, exact kernel) in 2D. A shell inside another
+///   vanishes; an enclosed void of the union (fluid sealed off from the far field, a boundary
+///   of negative volume) is dropped, since no fluid cell can reach it.
+/// Output order: the unchanged shells' facets in input order, then each merged group.
+///
+/// Exactness: all topological decisions are exact (CGAL's exact predicates, and exact
+/// constructions of the intersection points while the split facets are retriangulated). The
+/// new vertices on the intersection curves are then rounded to double, which moves them by
+/// at most half an ulp; every merged group is re-checked with check_surface after rounding
+/// and an InputError is thrown if rounding made it invalid (never seen on the project's
+/// shapes). Input vertices keep their exact coordinates.
+
+#include "common/geometry/surface.hpp"
+
+namespace cartwheel {
+
+/// The closed, non-self-intersecting wetted surface of the union of all closed shells of
+/// `surface` (Dim 2 or 3), as described in the file comment. Precondition: `surface` passes
+/// check_surface (closed, consistently outward-oriented shells; overlaps only between shells
+/// with no component in common). Throws InputError if a group's union is not a manifold (two
+/// shells touching along an edge or at a single point), if an input shell self-intersects
+/// near the intersection curve, or if rounding left an invalid surface; the message names the
+/// components. Logs (spdlog::info) what was merged and how long it took. Safe to call with
+/// floating-point traps enabled (they are masked inside CGAL). Does not modify `surface`.
+template <int Dim> Surface<Dim> surface_union(const Surface<Dim>& surface);
+
+} // namespace cartwheel

@@ -1,0 +1,254 @@
+// surface_union in 3D: overlapping spheres against the lens formula and an independent CGAL
+// intersection, component ids, shells that must pass through unchanged, and RM-1.
+#include "mesher/surface/union.hpp"
+
+#include "common/config/toml_table.hpp"
+#include "common/core/error.hpp"
+#include "common/geometry/checks.hpp"
+#include "common/shapes/recipe.hpp"
+#include "common/shapes/solids.hpp"
+#include "tests/support/fpe.hpp"
+#include "tests/support/validation_table.hpp"
+#include "tests/unit/mesher/surface/cgal_reference.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <numbers>
+
+#include <gtest/gtest.h>
+
+namespace cartwheel {
+namespace {
+
+using test::FpeTrapsOff;
+
+Triangulation sphere(const std::string& name, const Vec3& centre, double radius, int subdivisions) {
+    SphereSpec spec;
+    spec.name = name;
+    spec.centre = centre;
+    spec.radius = radius;
+    spec.subdivisions = subdivisions;
+    return make_sphere(spec);
+}
+
+Triangulation from_recipe(const std::string& text) {
+    toml::table doc = TomlTable::parse_text(text, "recipe.toml");
+    TomlTable root(doc, "");
+    return build_surface_3d(parse_shape_recipe(root));
+}
+
+/// Components of `s` only (same table, facets of the others dropped, vertices kept).
+Triangulation only_component(const Triangulation& s, int component) {
+    Triangulation out = s;
+    out.facets.clear();
+    out.facet_component.clear();
+    for (std::size_t f = 0; f < s.facets.size(); ++f)
+        if (s.facet_component[f] == component) {
+            out.facets.push_back(s.facets[f]);
+            out.facet_component.push_back(component);
+        }
+    return out;
+}
+
+SurfaceReport checked(const Triangulation& s) {
+    FpeTrapsOff traps_off;
+    return check_surface(s, "union output");
+}
+
+/// Union volume of two equal spheres of radius r, centres d apart (d < 2 r): two spheres
+/// minus the lens pi (4 r + d) (2 r - d)^2 / 12.
+double two_sphere_union(double r, double d) {
+    const double pi = std::numbers::pi;
+    return 2.0 * (4.0 / 3.0) * pi * r * r * r -
+           pi * (4.0 * r + d) * (2.0 * r - d) * (2.0 * r - d) / 12.0;
+}
+
+/// Smallest distance from `centre` to the plane of a facet: the polyhedron contains the ball
+/// of that radius (it is convex, every vertex on the sphere).
+double inscribed_radius(const Triangulation& s, const Vec3& centre) {
+    double r = 1e300;
+    for (const auto& f : s.facets) {
+        const Vec3 a = s.vertices[f[0]], b = s.vertices[f[1]], c = s.vertices[f[2]];
+        const Vec3 n = (b - a).cross(c - a).normalized();
+        r = std::min(r, std::abs((a - centre).dot(n)));
+    }
+    return r;
+}
+
+/// Largest distance from the vertices of facet `f` of `out` to the plane of the nearest
+/// facet of `in` (over facets of component `component` of `in`).
+double distance_to_component(const Triangulation& out, std::size_t f, const Triangulation& in,
+                             int component) {
+    double best = 1e300;
+    const Vec3 centroid = (out.vertices[out.facets[f][0]] + out.vertices[out.facets[f][1]] +
+                           out.vertices[out.facets[f][2]]) /
+                          3.0;
+    for (std::size_t g = 0; g < in.facets.size(); ++g) {
+        if (in.facet_component[g] != component) continue;
+        const Vec3 a = in.vertices[in.facets[g][0]], b = in.vertices[in.facets[g][1]],
+                   c = in.vertices[in.facets[g][2]];
+        // Only facets near the centroid (the output facet lies inside its input facet).
+        if ((centroid - (a + b + c) / 3.0).norm() > 2.0 * ((b - a).norm() + (c - a).norm()))
+            continue;
+        const Vec3 n = (b - a).cross(c - a).normalized();
+        double worst = 0.0;
+        for (int k = 0; k < 3; ++k)
+            worst = std::max(worst, std::abs((out.vertices[out.facets[f][k]] - a).dot(n)));
+        best = std::min(best, worst);
+    }
+    return best;
+}
+
+TEST(SurfaceUnion3d, OverlappingSpheresMatchLensAndIndependentIntersection) {
+    test::ValidationTable table("test_mesher_surface_union");
+    const double r = 0.5, d = 0.6;
+    const Triangulation a = sphere("a", Vec3(0, 0, 0), r, 4);
+    const Triangulation b = sphere("b", Vec3(d, 0.0, 0.0), r, 4);
+    Triangulation both = a;
+    both.append(b);
+    const Triangulation u = surface_union(both);
+    const SurfaceReport report = checked(u);
+    ASSERT_EQ(report.shells.size(), 1u);
+    ASSERT_EQ(u.components.size(), 2u);
+    EXPECT_EQ(u.components[0].name, "a");
+    EXPECT_EQ(u.components[1].name, "b");
+
+    // Analytic: the polyhedral union lies between the union of the inscribed balls and the
+    // union of the exact spheres (both polyhedra are convex, vertices on the spheres).
+    const double volume = enclosed_volume(u);
+    const double r_in =
+        std::min(inscribed_radius(a, Vec3(0, 0, 0)), inscribed_radius(b, Vec3(d, 0, 0)));
+    const double upper = two_sphere_union(r, d);
+    const double lower = two_sphere_union(r_in, d);
+    EXPECT_GT(volume, lower);
+    EXPECT_LT(volume, upper);
+    table.record("two_spheres", "volume_vs_exact_spheres", upper, volume, upper - lower);
+
+    // Independent: vol(A) + vol(B) - vol(A n B), the intersection from CGAL directly.
+    const double lens = test::intersection_volume(a, b);
+    const double expected = enclosed_volume(a) + enclosed_volume(b) - lens;
+    EXPECT_NEAR(volume, expected, 1e-10 * expected);
+    EXPECT_TRUE(table.record("two_spheres", "volume_vs_cgal_intersection", expected, volume,
+                             1e-10 * expected));
+
+    // Components: every output facet lies in the plane of an input facet of its own
+    // component, and off the planes of the other's (the lens is not degenerate).
+    std::size_t per_component[2] = {0, 0};
+    for (std::size_t f = 0; f < u.facets.size(); ++f) {
+        const int c = u.facet_component[f];
+        ++per_component[c];
+        ASSERT_LT(distance_to_component(u, f, both, c), 1e-12) << "facet " << f;
+    }
+    EXPECT_GT(per_component[0], 4000u);
+    EXPECT_GT(per_component[1], 4000u);
+    // The wetted area of each part: its sphere minus the cap inside the other, nearly.
+    const double cap_fraction = (r - d / 2.0) / (2.0 * r); // cap area / sphere area
+    for (int c = 0; c < 2; ++c) {
+        double area = 0.0;
+        for (std::size_t f = 0; f < u.facets.size(); ++f)
+            if (u.facet_component[f] == c) {
+                const auto& t = u.facets[f];
+                area += 0.5 * (u.vertices[t[1]] - u.vertices[t[0]])
+                                  .cross(u.vertices[t[2]] - u.vertices[t[0]])
+                                  .norm();
+            }
+        const double exact = 4.0 * std::numbers::pi * r * r * (1.0 - cap_fraction);
+        EXPECT_NEAR(area, exact, 0.01 * exact) << "component " << c;
+    }
+}
+
+TEST(SurfaceUnion3d, DisjointShellsPassThroughBitForBit) {
+    // Boxes overlap but the spheres do not touch: the exact test must say so.
+    Triangulation s = sphere("a", Vec3(0, 0, 0), 0.5, 3);
+    s.append(sphere("b", Vec3(0.8, 0.8, 0.0), 0.5, 3));
+    s.append(sphere("c", Vec3(5.0, 0.0, 0.0), 0.5, 2));
+    const Triangulation u = surface_union(s);
+    EXPECT_EQ(u.vertices, s.vertices);
+    EXPECT_EQ(u.facets, s.facets);
+    EXPECT_EQ(u.facet_component, s.facet_component);
+    ASSERT_EQ(u.components.size(), s.components.size());
+}
+
+TEST(SurfaceUnion3d, UnchangedShellsKeepCoordinatesBesideAMergedGroup) {
+    Triangulation s = sphere("far", Vec3(5.0, 0.0, 0.0), 0.5, 2);
+    s.append(sphere("a", Vec3(0, 0, 0), 0.5, 3));
+    s.append(sphere("b", Vec3(0.5, 0.2, 0.1), 0.5, 3));
+    const Triangulation u = surface_union(s);
+    EXPECT_EQ(checked(u).shells.size(), 2u);
+    // The unchanged shell comes first, exactly as it was.
+    const std::size_t n = 20 * 16;
+    for (std::size_t f = 0; f < n; ++f) {
+        EXPECT_EQ(u.facet_component[f], 0);
+        for (int k = 0; k < 3; ++k)
+            EXPECT_EQ(u.vertices[u.facets[f][k]], s.vertices[s.facets[f][k]]);
+    }
+    for (std::size_t f = n; f < u.facets.size(); ++f) EXPECT_NE(u.facet_component[f], 0);
+}
+
+TEST(SurfaceUnion3d, ShellInsideAnotherVanishes) {
+    Triangulation s = sphere("outer", Vec3(0, 0, 0), 1.0, 3);
+    s.append(sphere("inner", Vec3(0.1, 0.0, 0.0), 0.3, 3));
+    const Triangulation u = surface_union(s);
+    EXPECT_EQ(checked(u).shells.size(), 1u);
+    EXPECT_EQ(u.facets.size(), 20u * 64u);
+    for (std::int32_t c : u.facet_component) EXPECT_EQ(c, 0);
+    EXPECT_DOUBLE_EQ(enclosed_volume(u), enclosed_volume(only_component(s, 0)));
+}
+
+TEST(SurfaceUnion3d, Rm1MissileUnionIsValidAndConservesVolume) {
+    test::ValidationTable table("test_mesher_surface_union_rm1");
+    const Triangulation m = from_recipe("shape = \"missile\"\n");
+    ASSERT_EQ(m.components.size(), 7u);
+    const auto start = std::chrono::steady_clock::now();
+    const Triangulation u = surface_union(m);
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    std::printf("RM-1 union: %zu -> %zu triangles in %.2f s\n", m.facets.size(), u.facets.size(),
+                seconds);
+    EXPECT_LT(seconds, 20.0); // a few seconds on the project machine; loose for slow runners
+
+    const SurfaceReport report = checked(u);
+    EXPECT_EQ(report.shells.size(), 1u);
+
+    // Independent check: body + fins - (body n fins), the fins being disjoint from each other.
+    const int body = m.find_component("body");
+    ASSERT_GE(body, 0);
+    const Triangulation body_only = only_component(m, body);
+    Triangulation fins = m;
+    fins.facets.clear();
+    fins.facet_component.clear();
+    double fin_volume = 0.0;
+    for (std::size_t f = 0; f < m.facets.size(); ++f)
+        if (m.facet_component[f] != body) {
+            fins.facets.push_back(m.facets[f]);
+            fins.facet_component.push_back(m.facet_component[f]);
+        }
+    for (int c = 0; c < 7; ++c)
+        if (c != body) fin_volume += enclosed_volume(m, c);
+    const double buried = test::intersection_volume(body_only, fins);
+    EXPECT_GT(buried, 0.0);
+    const double expected = enclosed_volume(m, body) + fin_volume - buried;
+    const double volume = enclosed_volume(u);
+    EXPECT_TRUE(table.record("rm1", "union_volume", expected, volume, 1e-10 * expected))
+        << volume << " vs " << expected;
+
+    // Every component keeps wetted facets, each inside its own input bounding box.
+    for (int c = 0; c < 7; ++c) {
+        const Bounds<3> box = bounds(only_component(m, c));
+        std::size_t count = 0;
+        for (std::size_t f = 0; f < u.facets.size(); ++f) {
+            if (u.facet_component[f] != c) continue;
+            ++count;
+            for (int k = 0; k < 3; ++k) {
+                const Vec3& p = u.vertices[u.facets[f][k]];
+                ASSERT_TRUE((p.array() >= box.lo.array() - 1e-12).all() &&
+                            (p.array() <= box.hi.array() + 1e-12).all())
+                    << u.components[c].name;
+            }
+        }
+        EXPECT_GT(count, 100u) << u.components[c].name;
+    }
+}
+
+} // namespace
+} // namespace cartwheel
