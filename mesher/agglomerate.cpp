@@ -1,41 +1,11 @@
 #include "mesher/agglomerate.hpp"
 
+#include "common/core/disjoint_sets.hpp"
+
 #include <array>
-#include <numeric>
 #include <stdexcept>
 
 namespace cartwheel {
-
-namespace {
-
-/// Union-find over the fine cells, joined only across faces inside a group.
-class DisjointSets {
-  public:
-    explicit DisjointSets(std::size_t n) : m_parent(n) {
-        std::iota(m_parent.begin(), m_parent.end(), 0);
-    }
-    std::int32_t find(std::int32_t x) {
-        while (m_parent[static_cast<std::size_t>(x)] != x) {
-            auto& p = m_parent[static_cast<std::size_t>(x)];
-            p = m_parent[static_cast<std::size_t>(p)]; // path halving
-            x = p;
-        }
-        return x;
-    }
-    void unite(std::int32_t a, std::int32_t b) {
-        a = find(a);
-        b = find(b);
-        if (a == b) return;
-        // The smaller index becomes the root: coarse numbering follows the first fine cell.
-        if (b < a) std::swap(a, b);
-        m_parent[static_cast<std::size_t>(b)] = a;
-    }
-
-  private:
-    std::vector<std::int32_t> m_parent;
-};
-
-} // namespace
 
 Agglomeration agglomerate(std::span<const std::uint64_t> group_key,
                           std::span<const std::array<std::int32_t, 2>> face_cells) {

@@ -142,7 +142,7 @@ bool share_component(const Shell& a, const Shell& b) {
 /// can be forbidden to intersect.
 std::vector<std::vector<std::int32_t>> intersection_groups(const std::vector<Shell>& shells,
                                                            std::size_t component_count) {
-    detail::DisjointSets sets(shells.size());
+    DisjointSets sets(shells.size());
     std::vector<std::int32_t> first_shell(component_count, -1);
     for (std::size_t sh = 0; sh < shells.size(); ++sh)
         for (std::int32_t c : shells[sh].components) {

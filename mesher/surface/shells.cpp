@@ -1,5 +1,7 @@
 #include "mesher/surface/shells.hpp"
 
+#include "common/core/disjoint_sets.hpp"
+
 #include <algorithm>
 #include <limits>
 #include <numeric>
@@ -8,24 +10,6 @@
 namespace cartwheel {
 
 namespace {
-
-/// Union-find with path halving.
-class Sets {
-  public:
-    explicit Sets(std::size_t n) : m_parent(n) { std::iota(m_parent.begin(), m_parent.end(), 0); }
-    std::int32_t find(std::int32_t i) {
-        while (m_parent[i] != i) i = m_parent[i] = m_parent[m_parent[i]];
-        return i;
-    }
-    void unite(std::int32_t a, std::int32_t b) {
-        a = find(a);
-        b = find(b);
-        if (a != b) m_parent[std::max(a, b)] = std::min(a, b);
-    }
-
-  private:
-    std::vector<std::int32_t> m_parent;
-};
 
 /// Key of side `k` of a facet: its edge's two vertices (3D) or its vertex (2D).
 template <int Dim> std::uint64_t side_key(const typename Surface<Dim>::Facet& f, int k) {
@@ -48,7 +32,7 @@ template <int Dim> ShellSet<Dim> find_shells(const Surface<Dim>& surface) {
         for (int k = 0; k < Dim; ++k)
             sides.emplace_back(side_key<Dim>(surface.facets[i], k), static_cast<std::int32_t>(i));
     std::sort(sides.begin(), sides.end());
-    Sets sets(n);
+    DisjointSets sets(n);
     for (std::size_t i = 1; i < sides.size(); ++i)
         if (sides[i].first == sides[i - 1].first) sets.unite(sides[i].second, sides[i - 1].second);
 

@@ -72,27 +72,6 @@ template <int Dim> std::string describe_side(const typename Surface<Dim>::Facet&
         return fmt::format("vertex {}", facet[static_cast<std::size_t>(slot)] + 1);
 }
 
-DisjointSets::DisjointSets(std::size_t n) : m_parent(n), m_size(n, 1) {
-    std::iota(m_parent.begin(), m_parent.end(), 0);
-}
-
-std::int32_t DisjointSets::find(std::int32_t i) {
-    while (m_parent[i] != i) {
-        m_parent[i] = m_parent[m_parent[i]];
-        i = m_parent[i];
-    }
-    return i;
-}
-
-void DisjointSets::unite(std::int32_t a, std::int32_t b) {
-    a = find(a);
-    b = find(b);
-    if (a == b) return;
-    if (m_size[a] < m_size[b]) std::swap(a, b);
-    m_parent[b] = a;
-    m_size[a] += m_size[b];
-}
-
 ShellPartition find_shells(std::size_t facet_count, const SideAdjacency& adjacency) {
     DisjointSets sets(facet_count);
     for (std::size_t r = 0; r < adjacency.run_count(); ++r) {

@@ -10,6 +10,7 @@
 /// at the end. A closed, consistently oriented surface uses every side exactly twice, in
 /// opposite directions; flipping a facet reverses all its directions.
 
+#include "common/core/disjoint_sets.hpp"
 #include "common/geometry/surface.hpp"
 
 #include <cstdint>
@@ -48,18 +49,6 @@ template <int Dim> int side_direction(const typename Surface<Dim>::Facet& facet,
 /// Text naming side `slot` of `facet` with 1-based vertex numbers: "edge (88, 91)" (in the
 /// facet's own order) or "vertex 88".
 template <int Dim> std::string describe_side(const typename Surface<Dim>::Facet& facet, int slot);
-
-/// Union-find with path halving and union by size.
-class DisjointSets {
-  public:
-    explicit DisjointSets(std::size_t n);
-    std::int32_t find(std::int32_t i);
-    void unite(std::int32_t a, std::int32_t b);
-
-  private:
-    std::vector<std::int32_t> m_parent;
-    std::vector<std::int32_t> m_size;
-};
 
 /// Shells: facets connected through shared sides (any number of uses), numbered in the order
 /// of their lowest facet; each shell's facets in increasing order.
