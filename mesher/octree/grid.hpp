@@ -1,0 +1,70 @@
+#pragma once
+/// \file
+/// The Cartesian grid of the octree: the root box, its root cells, and the geometry of every
+/// key (cell boxes, cell sizes, the cell containing a point).
+///
+/// Conventions (owned here):
+/// - Geometry units and the body frame of the case (common/core/vec.hpp). A 2D grid uses the
+///   x and y of the case's Vec3 corners and root cell counts (z is dropped).
+/// - Grid lines: the line of integer coordinate i at level L along axis a lies at
+///   lo[a] + (i * h0[a]) / 2^L, h0 = (hi - lo) / root_cells, except that the last line is
+///   exactly hi[a]. Scaling by a power of two is exact, so a line has the same coordinate at
+///   every level and neighbouring boxes share their faces bit for bit: cell_box() is *the*
+///   geometry of a key for every stage (cut cells, faces, output).
+/// - Cells are closed boxes for geometry; point location is half-open ([lo, hi) per axis,
+///   the last cell along an axis also owning hi) so every point of the root box lies in
+///   exactly one cell of each level.
+
+#include "common/casefile/case.hpp"
+#include "common/core/vec.hpp"
+#include "mesher/octree/cell_key.hpp"
+
+#include <array>
+#include <optional>
+
+namespace cartwheel {
+
+/// An axis-aligned box (closed), geometry units.
+template <int Dim> struct Box {
+    Vec<Dim> lo;
+    Vec<Dim> hi;
+};
+
+/// The root box and the key space of one domain. Cheap to copy; owns no cells.
+template <int Dim> class Grid {
+  public:
+    /// From the case's [domain] (its first Dim axes). Throws InputError (naming the domain)
+    /// if the box is empty along an axis or the root cells do not fit a Morton key.
+    explicit Grid(const DomainSettings& domain);
+    /// From the box corners and root cell counts directly.
+    Grid(const Vec<Dim>& lo, const Vec<Dim>& hi, const std::array<int, Dim>& root_cells);
+
+    /// The integer key space (root cells, deepest level, Morton codes).
+    const KeySpace<Dim>& keys() const { return m_keys; }
+    /// Lower corner of the root box, geometry units.
+    const Vec<Dim>& lo() const { return m_lo; }
+    /// Upper corner of the root box, geometry units.
+    const Vec<Dim>& hi() const { return m_hi; }
+    /// Level-0 cells along each axis.
+    const std::array<int, Dim>& root_cells() const { return m_keys.root_cells(); }
+    /// The deepest level of this grid's keys (KeySpace::max_level).
+    int max_level() const { return m_keys.max_level(); }
+
+    /// Edge lengths of a level-`level` cell, per axis (root cells need not be cubes).
+    Vec<Dim> cell_size(int level) const;
+    /// Coordinate of grid line `index` (0 ... cells_along(axis, level)) along `axis`.
+    double grid_line(int axis, std::uint64_t index, int level) const;
+    /// The closed box of a key. Requires keys().valid(key).
+    Box<Dim> cell_box(const CellKey<Dim>& key) const;
+    /// The level-`level` cell containing `point` (half-open rule above), or none if the point
+    /// lies outside the root box.
+    std::optional<CellKey<Dim>> key_at(const Vec<Dim>& point, int level) const;
+
+  private:
+    Vec<Dim> m_lo;
+    Vec<Dim> m_hi;
+    Vec<Dim> m_root_size;
+    KeySpace<Dim> m_keys;
+};
+
+} // namespace cartwheel

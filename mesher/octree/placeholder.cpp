@@ -1,1 +1,0 @@
-// replaced by the module's first real source
