@@ -7,6 +7,8 @@ add_subdirectory(surface)
 cartwheel_stage(NAME mesher
   SOURCES
     agglomerate.cpp
+    build_mesh.cpp
     case_geometry.cpp
     geometry_commands.cpp
+    mesh_command.cpp
   LIBS cartwheel::mesher_octree cartwheel::mesher_cutcell cartwheel::mesher_surface)

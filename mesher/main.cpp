@@ -3,6 +3,7 @@
 #include "common/cli/program.hpp"
 #include "mesher/case_geometry.hpp"
 #include "mesher/geometry_commands.hpp"
+#include "mesher/mesh_command.hpp"
 
 #include <iostream>
 
@@ -21,14 +22,19 @@ int main(int argc, char** argv) {
     CommonOptions common;
     add_common_options(app, common);
 
-    GeometryRequest mesh_request; // the main mode: mesh a case at a step
+    MeshRequest mesh_request; // the main mode: mesh a case at a step
     std::string mesh_output, vtk_output;
     app.add_option("case", mesh_request.case_file, "Case file (case.toml)")
         ->check(CLI::ExistingFile);
     app.add_option("--step", mesh_request.step, "Time step to mesh (default 0)")
         ->check(CLI::NonNegativeNumber);
     app.add_option("-o,--output", mesh_output, "Mesh file to write");
-    app.add_option("--vtk", vtk_output, "Also write the cells as a ParaView .vtu");
+    app.add_option("--vtk", vtk_output,
+                   "Also write the cells as a ParaView .vtu (cut flag, volume fraction, level, "
+                   "region, component) and the wetted surface beside it (<stem>_surface.vtp)");
+    app.add_option("--multigrid-levels", mesh_request.multigrid_levels,
+                   "Multigrid levels in all, the fine one included (default 4)")
+        ->check(CLI::Range(1, 12));
 
     GeometryRequest geometry;
     std::string geometry_output, geometry_vtp;
@@ -104,10 +110,9 @@ int main(int argc, char** argv) {
         if (mesh_request.case_file.empty())
             throw InputError("give a case file to mesh, or a subcommand (see mesher --help)");
         if (mesh_output.empty()) throw InputError("give the mesh file to write with -o");
-        // Validate everything the mesh would be built from before saying what is missing.
-        run_geometry(mesh_request);
-        throw NotBuiltYet("the inputs are valid, but the cut-cell mesh builder is not "
-                          "implemented yet; no mesh was written to " +
-                          mesh_output);
+        mesh_request.output = mesh_output;
+        if (!vtk_output.empty()) mesh_request.vtk = vtk_output;
+        run_mesh(mesh_request);
+        return exit_ok;
     });
 }

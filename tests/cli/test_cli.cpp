@@ -182,12 +182,24 @@ TEST(Cli, MesherGeometryNamesTheBadKeyAndLine) {
     EXPECT_EQ(files_in(dir), 0u);
 }
 
-TEST(Cli, MesherMeshModeSaysPlainlyItIsNotBuilt) {
+TEST(Cli, MesherMeshesACase) {
     const fs::path dir = test::scratch_dir("cli_mesh_mode");
-    Outcome r = run("mesher", data("cli/sphere.toml") + " -o " + (dir / "m.cwm").string(), dir);
-    EXPECT_EQ(r.status, 3);
-    EXPECT_THAT(r.err, HasSubstr("not built yet"));
-    EXPECT_FALSE(fs::exists(dir / "m.cwm"));
+    Outcome r = run("mesher",
+                    data("cli/sphere.toml") + " -o " + (dir / "m.cwm").string() + " --vtk " +
+                        (dir / "m.vtu").string(),
+                    dir);
+    EXPECT_EQ(r.status, 0) << r.err;
+    EXPECT_THAT(r.err, HasSubstr("relative error"));
+    EXPECT_TRUE(fs::exists(dir / "m.cwm"));
+    EXPECT_TRUE(fs::exists(dir / "m.vtu"));
+    EXPECT_TRUE(fs::exists(dir / "m_surface.vtp"));
+    // The mesh is what the solver reads: it gets as far as the missing flow solver.
+    Outcome s = run("solver", data("cli/sphere.toml") + " --mesh " + (dir / "m.cwm").string(), dir);
+    EXPECT_EQ(s.status, 3) << s.err;
+
+    Outcome bad = run("mesher", data("cli/typo.toml") + " -o " + (dir / "bad.cwm").string(), dir);
+    expect_one_line_error(bad, "mesher", 1);
+    EXPECT_FALSE(fs::exists(dir / "bad.cwm"));
 }
 
 TEST(Cli, SolverRefusesCaseWithoutFreestream) {

@@ -1,0 +1,51 @@
+#pragma once
+/// \file
+/// Assembly of one step's cut-cell mesh (docs/mesher.md, steps 2 to 7): union of the
+/// components, octree, exact cut cells, classification of uncut leaves, control volumes,
+/// faces (sub-faces where levels differ, one per pair of fluid pieces), wall pieces, and
+/// coarse multigrid levels.
+
+#include "common/casefile/case.hpp"
+#include "common/geometry/surface.hpp"
+#include "common/mesh/cartesian_mesh.hpp"
+
+#include <cstdint>
+#include <vector>
+
+namespace cartwheel {
+
+struct MeshOptions {
+    int multigrid_levels = 4; ///< levels in all, the fine one included (>= 1)
+};
+
+/// What the build found and measured, for the summary and the tests.
+struct MeshSummary {
+    std::vector<std::size_t> leaves_per_level; ///< octree leaves (fluid, cut and solid)
+    std::size_t leaves = 0;
+    std::size_t cut_leaves = 0;
+    std::size_t split_leaves = 0;     ///< cut leaves with more than one fluid region
+    std::size_t solid_leaves = 0;     ///< removed
+    std::size_t slivers = 0;          ///< zero-volume fluid films (body faces in cell faces)
+    std::size_t sliver_walls = 0;     ///< faces facing a sliver, turned into walls
+    std::size_t seeded_cut_cells = 0; ///< cut cells whose corner status came from a ray vote
+    std::vector<std::size_t> multigrid_cells; ///< control volumes per multigrid level
+    double fluid_volume = 0.0;                ///< sum of the control volumes
+    double body_volume = 0.0; ///< enclosed volume of the united surface inside the box
+    double box_volume = 0.0;
+    double seconds = 0.0;
+    std::size_t peak_memory_bytes = 0;
+};
+
+/// Builds the mesh about `surface` (the case's checked surface at the step) on the case's
+/// domain. `united`, if given, receives the wetted surface (the union) for output.
+/// Throws InputError if the geometry leaves the domain box or a level does not fit the grid.
+template <int Dim>
+CartesianMesh<Dim> build_cut_cell_mesh(const Case& c, const Surface<Dim>& surface,
+                                       const MeshOptions& options, MeshSummary& summary,
+                                       Surface<Dim>* united = nullptr);
+
+/// Logs the summary (spdlog info): leaves per level, cut and split cells, control volumes
+/// per multigrid level, volume balance, time, memory per cell.
+void log_mesh_summary(const MeshSummary& summary);
+
+} // namespace cartwheel

@@ -1,0 +1,327 @@
+// The assembled mesh (mesher/build_mesh): volume balance against the exact polyhedral volume
+// of the geometry, closure of every control volume, the level rule, multigrid volumes, and
+// bad geometry. Figures go to build/validation/test_build_mesh.csv.
+#include "mesher/build_mesh.hpp"
+#include "mesher/case_geometry.hpp"
+#include "mesher/mesh_command.hpp"
+
+#include "tests/support/fpe.hpp"
+#include "tests/support/input_error.hpp"
+#include "tests/support/validation_table.hpp"
+#include "tests/unit/mesher/mesh_case.hpp"
+
+#include <cmath>
+#include <iostream>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <vtkNew.h>
+#include <vtkUnstructuredGrid.h>
+#include <vtkXMLUnstructuredGridReader.h>
+
+using namespace cartwheel;
+using ::testing::HasSubstr;
+
+namespace {
+
+test::ValidationTable& table() {
+    static test::ValidationTable t("test_build_mesh");
+    return t;
+}
+
+/// Largest closure defect of any control volume, relative to its total face area.
+template <int Dim> double worst_closure(const CartesianMesh<Dim>& m) {
+    std::vector<Vec<Dim>> sum(m.cell_count(), Vec<Dim>::Zero());
+    std::vector<double> area(m.cell_count(), 0.0);
+    for (std::size_t f = 0; f < m.face_count(); ++f) {
+        const auto [owner, neighbour] = m.face_cells[f];
+        Vec<Dim> a = Vec<Dim>::Zero();
+        a[m.face_axis[f]] = m.face_area[f];
+        if (neighbour >= 0) {
+            sum[static_cast<std::size_t>(owner)] += a;
+            sum[static_cast<std::size_t>(neighbour)] -= a;
+            area[static_cast<std::size_t>(neighbour)] += m.face_area[f];
+        } else {
+            // Domain faces point out of the domain: -e on the lower box faces.
+            const int box_face = -1 - neighbour;
+            sum[static_cast<std::size_t>(owner)] += box_face % 2 == 0 ? Vec<Dim>(-a) : a;
+        }
+        area[static_cast<std::size_t>(owner)] += m.face_area[f];
+    }
+    for (std::size_t w = 0; w < m.wall_count(); ++w)
+        for (int k = 0; k < Dim; ++k)
+            sum[static_cast<std::size_t>(m.wall_cell[w])][k] +=
+                m.wall_area[w][static_cast<std::size_t>(k)];
+    double worst = 0.0;
+    std::size_t worst_cell = 0;
+    for (std::size_t i = 0; i < m.cell_count(); ++i)
+        if (sum[i].norm() / area[i] > worst) {
+            worst = sum[i].norm() / area[i];
+            worst_cell = i;
+        }
+    if (worst > 1e-12) {
+        const std::size_t i = worst_cell;
+        ADD_FAILURE() << "worst closure at control volume " << i << ": level " << int(m.level[i])
+                      << ", region " << int(m.region[i]) << ", flags " << int(m.flags[i])
+                      << ", volume " << m.volume[i] << ", defect " << sum[i].transpose()
+                      << ", face area " << area[i];
+        for (std::size_t f = 0; f < m.face_count(); ++f)
+            if (m.face_cells[f][0] == std::int32_t(i) || m.face_cells[f][1] == std::int32_t(i))
+                std::cerr << "  face " << f << " (" << m.face_cells[f][0] << ", "
+                          << m.face_cells[f][1] << ") axis " << int(m.face_axis[f]) << " area "
+                          << m.face_area[f] << " centroid " << m.face_centroid[f][0] << " "
+                          << m.face_centroid[f][1] << " " << m.face_centroid[f][2] << " levels "
+                          << int(m.level[std::size_t(m.face_cells[f][0])]) << "/"
+                          << (m.face_cells[f][1] >= 0
+                                  ? int(m.level[std::size_t(m.face_cells[f][1])])
+                                  : -1)
+                          << "\n";
+        Vec<Dim> walls = Vec<Dim>::Zero();
+        for (std::size_t w = 0; w < m.wall_count(); ++w)
+            if (m.wall_cell[w] == std::int32_t(i))
+                for (int k = 0; k < Dim; ++k) walls[k] += m.wall_area[w][std::size_t(k)];
+        std::cerr << "  walls " << walls.transpose() << " centroid " << m.centroid[i][0] << " "
+                  << m.centroid[i][1] << " " << (Dim == 3 ? m.centroid[i][Dim - 1] : 0.0) << "\n";
+    }
+    return worst;
+}
+
+/// The level rule across every interior face.
+template <int Dim> int worst_level_jump(const CartesianMesh<Dim>& m) {
+    int worst = 0;
+    for (const auto& [owner, neighbour] : m.face_cells)
+        if (neighbour >= 0)
+            worst = std::max(worst, std::abs(int(m.level[static_cast<std::size_t>(owner)]) -
+                                             int(m.level[static_cast<std::size_t>(neighbour)])));
+    return worst;
+}
+
+template <int Dim>
+CartesianMesh<Dim> mesh_and_check(const std::string& name, const Case& c, MeshSummary& s) {
+    test::FpeTrapsOff traps; // CGAL's filters and Embree compute with infinities on purpose
+    const CaseSurface<Dim> placed = assemble_case_surface<Dim>(c, 0);
+    CartesianMesh<Dim> m = build_cut_cell_mesh(c, placed.surface, MeshOptions{3}, s);
+    EXPECT_EQ(check_mesh(m), "");
+    const double balance = (s.fluid_volume + s.body_volume - s.box_volume) / s.box_volume;
+    EXPECT_TRUE(table().record(name, "volume balance (fluid+body-box)/box", 0.0, balance, 1e-10))
+        << balance;
+    const double closure = worst_closure(m);
+    EXPECT_TRUE(table().record(name, "worst closure / face area", 0.0, closure, 1e-12)) << closure;
+    EXPECT_LE(worst_level_jump(m), 1);
+    for (double v : m.volume) EXPECT_GT(v, 0.0);
+    return m;
+}
+
+} // namespace
+
+TEST(BuildMesh, SphereOffLattice) {
+    const Case c = test::mesh_case("mesh_sphere", R"(
+[case]
+name = "sphere"
+dimension = 3
+[geometry]
+max_level = 5
+[[geometry.part]]
+shape = "sphere"
+radius = 0.5
+subdivisions = 3
+centre = [0.013, -0.021, 0.037]
+[domain]
+lo = [-2.0, -2.0, -2.0]
+hi = [2.0, 2.0, 2.0]
+root_cells = [1, 1, 1]
+)");
+    MeshSummary s;
+    const CartesianMesh<3> m = mesh_and_check<3>("sphere", c, s);
+    EXPECT_GT(s.cut_leaves, 100u);
+    EXPECT_EQ(m.parent.size(), 2u);
+}
+
+TEST(BuildMesh, SphereCentredOnACellVertex) {
+    const Case c = test::mesh_case("mesh_sphere_vertex", R"(
+[case]
+name = "sphere-vertex"
+dimension = 3
+[geometry]
+max_level = 5
+[[geometry.part]]
+shape = "sphere"
+radius = 0.5
+subdivisions = 3
+[domain]
+lo = [-2.0, -2.0, -2.0]
+hi = [2.0, 2.0, 2.0]
+root_cells = [1, 1, 1]
+)");
+    MeshSummary s;
+    mesh_and_check<3>("sphere on a vertex", c, s);
+}
+
+TEST(BuildMesh, CubeOnCellFaces) {
+    // A cube [-0.5, 0.5]^3 on a grid of 1/8 cells: every face of the cube lies in a grid plane.
+    const Case c = test::mesh_case("mesh_cube", R"(
+[case]
+name = "cube"
+dimension = 3
+[geometry]
+max_level = 5
+[[geometry.part]]
+file = "cube_centred.tri"
+[domain]
+lo = [-2.0, -2.0, -2.0]
+hi = [2.0, 2.0, 2.0]
+root_cells = [1, 1, 1]
+)",
+                                   {"geometry/cube_centred.tri"});
+    MeshSummary s;
+    mesh_and_check<3>("cube on cell faces", c, s);
+}
+
+TEST(BuildMesh, OverlappingSpheresMeshTheirUnion) {
+    const Case c = test::mesh_case("mesh_two_spheres", R"(
+[case]
+name = "two-spheres"
+dimension = 3
+[geometry]
+max_level = 5
+[[geometry.part]]
+shape = "sphere"
+name = "a"
+radius = 0.5
+subdivisions = 3
+[[geometry.part]]
+shape = "sphere"
+name = "b"
+radius = 0.4
+subdivisions = 3
+centre = [0.55, 0.05, 0.02]
+[domain]
+lo = [-2.0, -2.0, -2.0]
+hi = [2.0, 2.0, 2.0]
+root_cells = [1, 1, 1]
+)");
+    MeshSummary s;
+    mesh_and_check<3>("two overlapping spheres", c, s);
+}
+
+TEST(BuildMesh, Naca0012In2D) {
+    const Case c = test::mesh_case("mesh_naca", R"(
+[case]
+name = "naca0012"
+dimension = 2
+[geometry]
+max_level = 9
+[[geometry.part]]
+shape = "naca4"
+digits = "0012"
+pitch = 2.5
+[domain]
+lo = [-8.0, -8.0]
+hi = [8.0, 8.0]
+root_cells = [1, 1]
+[freestream]
+mach = 0.5
+[reference]
+length = 1.0
+area = 1.0
+moment_centre = [0.25, 0.0]
+)");
+    MeshSummary s;
+    mesh_and_check<2>("naca0012", c, s);
+}
+
+TEST(BuildMesh, ThinFinSplitsTheCellsItStraddles) {
+    // RM-1's tail_1 alone: 5% thick (0.05 to 0.075 D) in cells of 1/8 and 1/16 D.
+    const Case c = test::mesh_case("mesh_fin", R"(
+[case]
+name = "fin"
+dimension = 3
+[geometry]
+max_level = 4
+[[geometry.part]]
+shape = "fins"
+count = 1
+[domain]
+lo = [16.0, -2.0, -2.0]
+hi = [22.0, 2.0, 2.0]
+root_cells = [3, 2, 2]
+)");
+    MeshSummary s;
+    const CartesianMesh<3> m = mesh_and_check<3>("thin fin", c, s);
+    EXPECT_GT(s.split_leaves, 10u);
+    std::size_t split_cvs = 0;
+    for (std::uint8_t f : m.flags) split_cvs += (f & cell_split) ? 1 : 0;
+    EXPECT_GE(split_cvs, 2 * s.split_leaves);
+    table().record("thin fin", "split leaves", 0.0, static_cast<double>(s.split_leaves), 1e9);
+}
+
+TEST(BuildMesh, RealCart3dBullet) {
+    const Case c = test::mesh_case("mesh_bullet", R"(
+[case]
+name = "bullet"
+dimension = 3
+[geometry]
+max_level = 6
+[[geometry.part]]
+file = "bullet.tri"
+[domain]
+lo = [-4.0, -6.0, -6.0]
+hi = [12.0, 6.0, 6.0]
+root_cells = [4, 3, 3]
+)",
+                                   {test::shared_dir() / "data/cart3d/bullet.tri"});
+    MeshSummary s;
+    mesh_and_check<3>("bullet.tri", c, s);
+}
+
+TEST(BuildMesh, GeometryOutsideTheDomainIsRefused) {
+    const Case c = test::mesh_case("mesh_outside", R"(
+[case]
+name = "outside"
+dimension = 3
+[geometry]
+max_level = 4
+[[geometry.part]]
+shape = "sphere"
+radius = 0.5
+centre = [1.8, 0.0, 0.0]
+[domain]
+lo = [-2.0, -2.0, -2.0]
+hi = [2.0, 2.0, 2.0]
+root_cells = [1, 1, 1]
+)");
+    const CaseSurface<3> placed = assemble_case_surface<3>(c, 0);
+    MeshSummary s;
+    EXPECT_THAT(test::input_error_of(
+                    [&] { (void)build_cut_cell_mesh(c, placed.surface, MeshOptions{}, s); }),
+                HasSubstr("must lie strictly inside the domain"));
+}
+
+TEST(BuildMesh, CommandWritesMeshAndCellsThatVtkReads) {
+    test::FpeTrapsOff traps;
+    const Case c = test::mesh_case("mesh_command", R"(
+[case]
+name = "sphere-command"
+dimension = 3
+[geometry]
+max_level = 4
+[[geometry.part]]
+shape = "sphere"
+radius = 0.5
+subdivisions = 2
+[domain]
+lo = [-2.0, -2.0, -2.0]
+hi = [2.0, 2.0, 2.0]
+root_cells = [1, 1, 1]
+)");
+    const auto dir = c.info.folder;
+    run_mesh({c.info.file, 0, dir / "mesh.cwm", dir / "cells.vtu", 3});
+    const CartesianMesh<3> m = read_mesh<3>(dir / "mesh.cwm");
+    EXPECT_EQ(m.case_name, "sphere-command");
+    vtkNew<vtkXMLUnstructuredGridReader> reader;
+    reader->SetFileName((dir / "cells.vtu").c_str());
+    reader->Update();
+    EXPECT_EQ(static_cast<std::size_t>(reader->GetOutput()->GetNumberOfCells()), m.cell_count());
+    EXPECT_TRUE(std::filesystem::exists(dir / "cells_surface.vtp"));
+}
