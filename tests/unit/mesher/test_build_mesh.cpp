@@ -11,6 +11,8 @@
 #include "tests/unit/mesher/mesh_case.hpp"
 
 #include <cmath>
+
+#include <fmt/format.h>
 #include <iostream>
 
 #include <gmock/gmock.h>
@@ -30,7 +32,9 @@ test::ValidationTable& table() {
     return t;
 }
 
-/// Largest closure defect of any control volume, relative to its total face area.
+/// Largest closure defect of any control volume, relative to the area of a Cartesian face of
+/// its leaf (the issue's "1e-12 of its face area"; a tiny cut cell's own apertures would make
+/// round-off of the neighbouring full faces look large).
 template <int Dim> double worst_closure(const CartesianMesh<Dim>& m) {
     std::vector<Vec<Dim>> sum(m.cell_count(), Vec<Dim>::Zero());
     std::vector<double> area(m.cell_count(), 0.0);
@@ -53,13 +57,20 @@ template <int Dim> double worst_closure(const CartesianMesh<Dim>& m) {
         for (int k = 0; k < Dim; ++k)
             sum[static_cast<std::size_t>(m.wall_cell[w])][k] +=
                 m.wall_area[w][static_cast<std::size_t>(k)];
+    // Cartesian face area of a level-l leaf: (root cell volume / 2^(Dim l))^((Dim-1)/Dim).
+    double root_volume = 1.0;
+    for (int a = 0; a < Dim; ++a)
+        root_volume *= (m.hi[std::size_t(a)] - m.lo[std::size_t(a)]) / m.root_cells[std::size_t(a)];
     double worst = 0.0;
     std::size_t worst_cell = 0;
-    for (std::size_t i = 0; i < m.cell_count(); ++i)
-        if (sum[i].norm() / area[i] > worst) {
-            worst = sum[i].norm() / area[i];
+    for (std::size_t i = 0; i < m.cell_count(); ++i) {
+        const double leaf_volume = root_volume / std::pow(2.0, Dim * m.level[i]);
+        const double face = std::pow(leaf_volume, (Dim - 1.0) / Dim);
+        if (sum[i].norm() / face > worst) {
+            worst = sum[i].norm() / face;
             worst_cell = i;
         }
+    }
     if (worst > 1e-12) {
         const std::size_t i = worst_cell;
         ADD_FAILURE() << "worst closure at control volume " << i << ": level " << int(m.level[i])
@@ -273,6 +284,90 @@ root_cells = [4, 3, 3]
                                    {test::shared_dir() / "data/cart3d/bullet.tri"});
     MeshSummary s;
     mesh_and_check<3>("bullet.tri", c, s);
+}
+
+/// RM-1 with its canards deflected by `deflection` deg, coarse enough for CI.
+Case rm1_case(const std::string& name, double deflection) {
+    return test::mesh_case(name, fmt::format(R"(
+[case]
+name = "{}"
+dimension = 3
+[geometry]
+max_level = 8
+[[geometry.part]]
+shape = "missile"
+canards = {{ deflection = {} }}
+[geometry.component.canard_left]
+max_level = 9
+[geometry.component.canard_right]
+max_level = 9
+[domain]
+lo = [-22.0, -16.0, -16.0]
+hi = [42.0, 16.0, 16.0]
+root_cells = [2, 1, 1]
+)",
+                                             name, deflection));
+}
+
+TEST(BuildMesh, Rm1AtThreeCanardDeflections) {
+    for (double deflection : {0.0, 7.3, 15.0}) {
+        SCOPED_TRACE(deflection);
+        const Case c = rm1_case("rm1", deflection);
+        MeshSummary s;
+        mesh_and_check<3>(fmt::format("RM-1 canards {} deg", deflection), c, s);
+        EXPECT_GT(s.cut_leaves, 10000u);
+    }
+}
+
+TEST(BuildMesh, OtherRealCart3dFiles) {
+    for (const char* file : {"bullet-components.tri", "ellipsoid-binary-le.lr4.tri"}) {
+        SCOPED_TRACE(file);
+        const Case c = test::mesh_case("mesh_real",
+                                       fmt::format(R"(
+[case]
+name = "real"
+dimension = 3
+[geometry]
+max_level = 6
+[[geometry.part]]
+file = "{}"
+[domain]
+lo = [-6.0, -6.0, -6.0]
+hi = [10.0, 6.0, 6.0]
+root_cells = [4, 3, 3]
+)",
+                                                   file),
+                                       {test::shared_dir() / "data/cart3d" / file});
+        MeshSummary s;
+        mesh_and_check<3>(file, c, s);
+    }
+}
+
+TEST(BuildMesh, CubeShiftedToCellEdgesAndCorners) {
+    // The cube of CubeOnCellFaces moved by half a cell (1/16) along x, then along x and y: its
+    // faces now cross cells mid-way along one or two axes while its other faces, edges and
+    // corners stay on grid planes, lines and points.
+    for (const char* lo : {"[-1.96875, -2.0, -2.0]", "[-1.96875, -1.96875, -2.0]"}) {
+        SCOPED_TRACE(lo);
+        const Case c = test::mesh_case("mesh_cube_shifted",
+                                       fmt::format(R"(
+[case]
+name = "cube-shifted"
+dimension = 3
+[geometry]
+max_level = 5
+[[geometry.part]]
+file = "cube_centred.tri"
+[domain]
+lo = {}
+hi = [2.03125, 2.0, 2.0]
+root_cells = [1, 1, 1]
+)",
+                                                   lo),
+                                       {"geometry/cube_centred.tri"});
+        MeshSummary s;
+        mesh_and_check<3>(std::string("cube shifted; domain lo ") + lo, c, s);
+    }
 }
 
 TEST(BuildMesh, GeometryOutsideTheDomainIsRefused) {
