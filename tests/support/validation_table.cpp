@@ -24,9 +24,16 @@ ValidationTable::~ValidationTable() {
     std::filesystem::create_directories(dir);
     std::ofstream out(dir / (m_test + ".csv"));
     out << "test,case,quantity,reference,value,tolerance,pass\n";
+    // Text fields are quoted: a case name may hold a comma.
+    auto quoted = [](const std::string& text) {
+        std::string q = "\"";
+        for (char ch : text) q += ch == '"' ? std::string("\"\"") : std::string(1, ch);
+        return q + "\"";
+    };
     for (const Row& r : m_rows)
-        out << fmt::format("{},{},{},{:.10g},{:.10g},{:.3g},{}\n", m_test, r.case_name, r.quantity,
-                           r.reference, r.value, r.tolerance, r.pass ? "true" : "false");
+        out << fmt::format("{},{},{},{:.10g},{:.10g},{:.3g},{}\n", m_test, quoted(r.case_name),
+                           quoted(r.quantity), r.reference, r.value, r.tolerance,
+                           r.pass ? "true" : "false");
 }
 
 } // namespace cartwheel::test
