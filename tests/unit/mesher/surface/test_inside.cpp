@@ -9,6 +9,7 @@
 #include "common/shapes/solids.hpp"
 #include "mesher/surface/union.hpp"
 #include "tests/unit/mesher/surface/cgal_reference.hpp"
+#include "tests/unit/mesher/surface/spheres.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -22,14 +23,7 @@
 namespace cartwheel {
 namespace {
 
-Triangulation sphere(const std::string& name, const Vec3& centre, double radius, int subdivisions) {
-    SphereSpec spec;
-    spec.name = name;
-    spec.centre = centre;
-    spec.radius = radius;
-    spec.subdivisions = subdivisions;
-    return make_sphere(spec);
-}
+using test::sphere;
 
 /// The closed cube [lo, hi]^3 as 12 outward triangles.
 Triangulation cube(double lo, double hi) {

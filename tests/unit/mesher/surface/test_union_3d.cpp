@@ -10,6 +10,7 @@
 #include "tests/support/fpe.hpp"
 #include "tests/support/validation_table.hpp"
 #include "tests/unit/mesher/surface/cgal_reference.hpp"
+#include "tests/unit/mesher/surface/spheres.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -22,14 +23,7 @@ namespace {
 
 using test::FpeTrapsOff;
 
-Triangulation sphere(const std::string& name, const Vec3& centre, double radius, int subdivisions) {
-    SphereSpec spec;
-    spec.name = name;
-    spec.centre = centre;
-    spec.radius = radius;
-    spec.subdivisions = subdivisions;
-    return make_sphere(spec);
-}
+using test::sphere;
 
 Triangulation from_recipe(const std::string& text) {
     toml::table doc = TomlTable::parse_text(text, "recipe.toml");
