@@ -14,8 +14,8 @@
 #include <atomic>
 #include <chrono>
 #include <limits>
-#include <map>
 #include <numeric>
+#include <span>
 #include <type_traits>
 
 #include <fmt/format.h>
@@ -91,6 +91,13 @@ template <int Dim> struct SidePiece {
     Vec<Dim> centroid;
 };
 
+/// Debug line (mesher -v): time and peak memory after a stage.
+void log_stage(const char* stage, std::chrono::steady_clock::time_point start) {
+    spdlog::debug("{:<22} {:7.2f} s, peak memory {:6.0f} MB", stage,
+                  std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(),
+                  static_cast<double>(peak_memory_bytes()) / 1e6);
+}
+
 } // namespace
 
 template <int Dim>
@@ -104,7 +111,9 @@ CartesianMesh<Dim> build_cut_cell_mesh(const Case& c, const Surface<Dim>& surfac
 
     // Step 2: the wetted surface.
     Surface<Dim> wet = surface_union(surface);
+    log_stage("union", start);
     const RefinedOctree<Dim> octree = build_octree(grid, wet, make_refine_request(c, wet));
+    log_stage("octree", start);
     const LinearOctree<Dim>& tree = octree.tree;
     const std::size_t n = tree.size();
 
@@ -178,6 +187,7 @@ CartesianMesh<Dim> build_cut_cell_mesh(const Case& c, const Surface<Dim>& surfac
                           });
     }
     summary.seeded_cut_cells = seeded;
+    log_stage("cut cells", start);
 
     // Step 5: uncut leaves, by connected sets of face neighbours. A set next to a cut leaf
     // takes the exact status of a shared corner; any other set touches the domain boundary
@@ -257,6 +267,8 @@ CartesianMesh<Dim> build_cut_cell_mesh(const Case& c, const Surface<Dim>& surfac
                     set_status[static_cast<std::size_t>(find(static_cast<std::int32_t>(i)))];
     }
 
+    log_stage("classification", start);
+
     // Control volumes, in leaf (curve) order.
     CartesianMesh<Dim> mesh;
     for (int a = 0; a < Dim; ++a) {
@@ -334,6 +346,20 @@ CartesianMesh<Dim> build_cut_cell_mesh(const Case& c, const Surface<Dim>& surfac
     };
 
     // Step 6: faces, each enumerated once by its finer side (the lower one at equal levels).
+    // About Dim faces per control volume: reserve rather than let the arrays double.
+    {
+        const auto estimate = static_cast<std::size_t>((Dim + 0.15) * mesh.volume.size());
+        mesh.face_cells.reserve(estimate);
+        mesh.face_axis.reserve(estimate);
+        mesh.face_area.reserve(estimate);
+        mesh.face_centroid.reserve(estimate);
+        std::size_t walls = 0;
+        for (const CutCell<Dim>& cell : cuts) walls += cell.walls.size();
+        mesh.wall_cell.reserve(walls);
+        mesh.wall_component.reserve(walls);
+        mesh.wall_area.reserve(walls);
+        mesh.wall_centroid.reserve(walls);
+    }
     std::vector<std::size_t> nb;
     std::vector<SidePiece<Dim>> mine, theirs;
     std::size_t unmatched = 0;
@@ -437,6 +463,8 @@ CartesianMesh<Dim> build_cut_cell_mesh(const Case& c, const Surface<Dim>& surfac
                                            "across their face (first: {})",
                                            unmatched, first_unmatched));
 
+    log_stage("faces", start);
+
     // Wall pieces of the regions.
     for (std::size_t k = 0; k < cut_leaves.size(); ++k) {
         const std::size_t leaf = cut_leaves[k];
@@ -449,28 +477,51 @@ CartesianMesh<Dim> build_cut_cell_mesh(const Case& c, const Surface<Dim>& surfac
         }
     }
 
+    log_stage("walls", start);
+
     // Step 7: coarse levels. Each pass groups every control volume with the others of its
     // parent octree cell (a level-0 cell is its own parent), split by connectivity.
+    std::vector<CutCell<Dim>>().swap(cuts); // the cut-cell results are in the mesh now
+    std::vector<std::int32_t>().swap(info.cut);
     {
         std::vector<std::uint64_t> code(mesh.morton.begin(), mesh.morton.end());
         std::vector<int> level(mesh.level.begin(), mesh.level.end());
-        std::vector<std::array<std::int32_t, 2>> faces = mesh.face_cells;
-        std::vector<double> volume = mesh.volume;
+        std::vector<std::array<std::int32_t, 2>> coarse_faces;
+        std::span<const std::array<std::int32_t, 2>> faces = mesh.face_cells;
+        std::span<const double> volume = mesh.volume;
         summary.multigrid_cells.push_back(volume.size());
         for (int pass = 1; pass < options.multigrid_levels; ++pass) {
-            std::map<std::pair<std::uint64_t, int>, std::uint64_t> group_id;
-            std::vector<std::uint64_t> group(code.size());
-            std::vector<std::uint64_t> parent_code(code.size());
-            std::vector<int> parent_level(code.size());
+            // Group ids: control volumes of the same parent cell (code and level), numbered
+            // by sorting, not by a map (a million cells).
+            struct Parent {
+                std::uint64_t code;
+                std::int32_t level;
+                std::int32_t cell;
+            };
+            std::vector<Parent> parents(code.size());
             for (std::size_t i = 0; i < code.size(); ++i) {
                 const CellKey<Dim> key = grid.keys().decode(code[i], level[i]);
                 const CellKey<Dim> up = level[i] > 0 ? key.parent() : key;
-                parent_code[i] = grid.keys().code(up);
-                parent_level[i] = up.level;
-                group[i] =
-                    group_id.emplace(std::make_pair(parent_code[i], up.level), group_id.size())
-                        .first->second;
+                parents[i] = {grid.keys().code(up), up.level, static_cast<std::int32_t>(i)};
             }
+            std::vector<std::uint64_t> parent_code(code.size());
+            std::vector<int> parent_level(code.size());
+            for (const Parent& p : parents) {
+                parent_code[static_cast<std::size_t>(p.cell)] = p.code;
+                parent_level[static_cast<std::size_t>(p.cell)] = p.level;
+            }
+            std::sort(parents.begin(), parents.end(), [](const Parent& a, const Parent& b) {
+                return a.code != b.code ? a.code < b.code : a.level < b.level;
+            });
+            std::vector<std::uint64_t> group(code.size());
+            std::uint64_t id = 0;
+            for (std::size_t k = 0; k < parents.size(); ++k) {
+                if (k > 0 && (parents[k].code != parents[k - 1].code ||
+                              parents[k].level != parents[k - 1].level))
+                    ++id;
+                group[static_cast<std::size_t>(parents[k].cell)] = id;
+            }
+            std::vector<Parent>().swap(parents);
             const Agglomeration a = agglomerate(group, faces);
             if (static_cast<std::size_t>(a.coarse_count) == code.size()) break; // nothing to do
             std::vector<std::uint64_t> coarse_code(static_cast<std::size_t>(a.coarse_count));
@@ -479,22 +530,24 @@ CartesianMesh<Dim> build_cut_cell_mesh(const Case& c, const Surface<Dim>& surfac
                 coarse_code[static_cast<std::size_t>(a.parent[i])] = parent_code[i];
                 coarse_level[static_cast<std::size_t>(a.parent[i])] = parent_level[i];
             }
-            std::vector<std::array<std::int32_t, 2>> coarse_faces;
+            std::vector<std::array<std::int32_t, 2>> next_faces;
             for (const auto& [o, nbr] : faces)
                 if (nbr >= 0 && a.parent[static_cast<std::size_t>(o)] !=
                                     a.parent[static_cast<std::size_t>(nbr)])
-                    coarse_faces.push_back({a.parent[static_cast<std::size_t>(o)],
-                                            a.parent[static_cast<std::size_t>(nbr)]});
-            volume = sum_to_coarse(a, volume);
+                    next_faces.push_back({a.parent[static_cast<std::size_t>(o)],
+                                          a.parent[static_cast<std::size_t>(nbr)]});
+            mesh.coarse_volume.push_back(sum_to_coarse(a, volume));
             mesh.parent.push_back(a.parent);
-            mesh.coarse_volume.push_back(volume);
+            volume = mesh.coarse_volume.back();
             summary.multigrid_cells.push_back(volume.size());
             code = std::move(coarse_code);
             level = std::move(coarse_level);
-            faces = std::move(coarse_faces);
+            coarse_faces = std::move(next_faces);
+            faces = coarse_faces;
         }
     }
 
+    log_stage("multigrid", start);
     for (double v : mesh.volume) summary.fluid_volume += v;
     summary.seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
