@@ -73,13 +73,28 @@ template <int Dim> CaseSurface<Dim> assemble_case_surface(const Case& c, std::in
     CaseSurface<Dim> out;
     out.step = step;
     out.time_s = step_time(c, step);
+    // Each part is checked on its own, so a message names its file (or recipe) and triangle
+    // numbers as in that file. Parts may overlap one another: they are other components.
     for (const GeometryPart& part : c.geometry.parts) {
         Surface<Dim> piece = build_part<Dim>(part);
+        const auto* file = std::get_if<FilePart>(&part.source);
+        const std::string source = file ? file->path.filename().string()
+                                        : fmt::format("{} (shape {})", part.where,
+                                                      std::get<ShapeRecipe>(part.source).kind());
+        SurfaceReport report = check_surface(piece, source);
+        const auto facet_offset = static_cast<std::int32_t>(out.surface.facet_count());
+        const auto component_offset = static_cast<std::int32_t>(out.surface.components.size());
         try {
             out.surface.append(piece);
         } catch (const InputError& e) {
             throw InputError(fmt::format("{}: {}", part.where, e.what()));
         }
+        for (Shell& shell : report.shells) {
+            for (auto& f : shell.facets) f += facet_offset;
+            for (auto& k : shell.components) k += component_offset;
+            out.report.shells.push_back(std::move(shell));
+        }
+        out.report.total_volume += report.total_volume;
     }
     for (const auto& [name, settings] : c.geometry.components)
         if (out.surface.find_component(name) < 0)
@@ -99,7 +114,8 @@ template <int Dim> CaseSurface<Dim> assemble_case_surface(const Case& c, std::in
         throw InputError(fmt::format("{}: motion.pitching: relative pitching (components moving "
                                      "through a fixed mesh) is not supported yet",
                                      c.info.file.string()));
-    out.report = check_surface(out.surface, c.info.file.filename().string());
+    // Turning whole components rigidly changes no shell's validity or volume (to round-off):
+    // the part checks stand.
     return out;
 }
 

@@ -202,6 +202,26 @@ TEST(Cli, MesherMeshesACase) {
     EXPECT_FALSE(fs::exists(dir / "bad.cwm"));
 }
 
+TEST(Cli, MesherRefusesBadGeometryWithoutOutput) {
+    const fs::path dir = test::scratch_dir("cli_mesh_bad_geometry");
+    const std::pair<const char*, const char*> cases[] = {
+        {"cli/mesh_bad_open.toml", "bad_open.tri: component 'component_3': triangle 3"},
+        {"cli/mesh_bad_inward.toml", "faces inward"},
+        {"cli/mesh_bad_self_intersecting.toml", "triangles 3 and 18 intersect"},
+        {"cli/mesh_outside.toml", "must lie strictly inside the domain"},
+    };
+    for (const auto& [file, words] : cases) {
+        SCOPED_TRACE(file);
+        Outcome r = run("mesher",
+                        data(file) + " -o " + (dir / "m.cwm").string() + " --vtk " +
+                            (dir / "m.vtu").string(),
+                        dir);
+        expect_one_line_error(r, "mesher", 1);
+        EXPECT_THAT(r.err, HasSubstr(words));
+        EXPECT_EQ(files_in(dir), 0u) << "an output file was left behind";
+    }
+}
+
 TEST(Cli, SolverRefusesCaseWithoutFreestream) {
     const fs::path dir = test::scratch_dir("cli_solver");
     write_one_cell_mesh(dir / "mesh.cwm", "sphere");
