@@ -562,8 +562,9 @@ void log_mesh_summary(const MeshSummary& s) {
         if (s.leaves_per_level[l] > 0)
             levels += fmt::format("{}{}:{}", levels.empty() ? "" : " ", l, s.leaves_per_level[l]);
     spdlog::info("octree: {} leaves (level:count {})", s.leaves, levels);
-    spdlog::info("cut cells {}, split {}, solid leaves removed {}, slivers merged {}", s.cut_leaves,
-                 s.split_leaves, s.solid_leaves, s.slivers);
+    spdlog::info("cut cells {}, split {}, solid leaves removed {}, sliver films {} (their faces "
+                 "made {} wall pieces)",
+                 s.cut_leaves, s.split_leaves, s.solid_leaves, s.slivers, s.sliver_walls);
     spdlog::info("control volumes per multigrid level: {}", fmt::join(s.multigrid_cells, ", "));
     const double error = (s.fluid_volume + s.body_volume - s.box_volume) / s.box_volume;
     spdlog::info("fluid {:.12g} + body {:.12g} = box {:.12g} (relative error {:.2e})",
