@@ -35,3 +35,26 @@ inline Case mesh_case(const std::string& name, const std::string& text,
 }
 
 } // namespace cartwheel::test
+
+namespace cartwheel::test {
+
+/// The [domain] of a 3D test case (TOML arrays as text).
+struct TestDomain {
+    std::string lo = "[-2.0, -2.0, -2.0]";
+    std::string hi = "[2.0, 2.0, 2.0]";
+    std::string root_cells = "[1, 1, 1]";
+};
+
+/// A 3D case named `name` (its scratch folder too) with `geometry` (the [[geometry.part]]
+/// tables and any [geometry.component.*] settings) refined to `max_level` in `domain`.
+inline Case mesh_case_3d(const std::string& name, int max_level, const std::string& geometry,
+                         const TestDomain& domain = {},
+                         const std::vector<std::filesystem::path>& files = {}) {
+    const std::string text = "[case]\nname = \"" + name + "\"\ndimension = 3\n[geometry]\n" +
+                             "max_level = " + std::to_string(max_level) + "\n" + geometry +
+                             "\n[domain]\nlo = " + domain.lo + "\nhi = " + domain.hi +
+                             "\nroot_cells = " + domain.root_cells + "\n";
+    return mesh_case(name, text, files);
+}
+
+} // namespace cartwheel::test

@@ -127,21 +127,12 @@ CartesianMesh<Dim> mesh_and_check(const std::string& name, const Case& c, MeshSu
 } // namespace
 
 TEST(BuildMesh, SphereOffLattice) {
-    const Case c = test::mesh_case("mesh_sphere", R"(
-[case]
-name = "sphere"
-dimension = 3
-[geometry]
-max_level = 5
+    const Case c = test::mesh_case_3d("mesh_sphere", 5, R"(
 [[geometry.part]]
 shape = "sphere"
 radius = 0.5
 subdivisions = 3
 centre = [0.013, -0.021, 0.037]
-[domain]
-lo = [-2.0, -2.0, -2.0]
-hi = [2.0, 2.0, 2.0]
-root_cells = [1, 1, 1]
 )");
     MeshSummary s;
     const CartesianMesh<3> m = mesh_and_check<3>("sphere", c, s);
@@ -150,20 +141,11 @@ root_cells = [1, 1, 1]
 }
 
 TEST(BuildMesh, SphereCentredOnACellVertex) {
-    const Case c = test::mesh_case("mesh_sphere_vertex", R"(
-[case]
-name = "sphere-vertex"
-dimension = 3
-[geometry]
-max_level = 5
+    const Case c = test::mesh_case_3d("mesh_sphere_vertex", 5, R"(
 [[geometry.part]]
 shape = "sphere"
 radius = 0.5
 subdivisions = 3
-[domain]
-lo = [-2.0, -2.0, -2.0]
-hi = [2.0, 2.0, 2.0]
-root_cells = [1, 1, 1]
 )");
     MeshSummary s;
     mesh_and_check<3>("sphere on a vertex", c, s);
@@ -171,31 +153,15 @@ root_cells = [1, 1, 1]
 
 TEST(BuildMesh, CubeOnCellFaces) {
     // A cube [-0.5, 0.5]^3 on a grid of 1/8 cells: every face of the cube lies in a grid plane.
-    const Case c = test::mesh_case("mesh_cube", R"(
-[case]
-name = "cube"
-dimension = 3
-[geometry]
-max_level = 5
-[[geometry.part]]
-file = "cube_centred.tri"
-[domain]
-lo = [-2.0, -2.0, -2.0]
-hi = [2.0, 2.0, 2.0]
-root_cells = [1, 1, 1]
-)",
-                                   {"geometry/cube_centred.tri"});
+    const Case c =
+        test::mesh_case_3d("mesh_cube", 5, "[[geometry.part]]\nfile = \"cube_centred.tri\"", {},
+                           {"geometry/cube_centred.tri"});
     MeshSummary s;
     mesh_and_check<3>("cube on cell faces", c, s);
 }
 
 TEST(BuildMesh, OverlappingSpheresMeshTheirUnion) {
-    const Case c = test::mesh_case("mesh_two_spheres", R"(
-[case]
-name = "two-spheres"
-dimension = 3
-[geometry]
-max_level = 5
+    const Case c = test::mesh_case_3d("mesh_two_spheres", 5, R"(
 [[geometry.part]]
 shape = "sphere"
 name = "a"
@@ -207,10 +173,6 @@ name = "b"
 radius = 0.4
 subdivisions = 3
 centre = [0.55, 0.05, 0.02]
-[domain]
-lo = [-2.0, -2.0, -2.0]
-hi = [2.0, 2.0, 2.0]
-root_cells = [1, 1, 1]
 )");
     MeshSummary s;
     mesh_and_check<3>("two overlapping spheres", c, s);
@@ -244,56 +206,29 @@ moment_centre = [0.25, 0.0]
 
 TEST(BuildMesh, ThinFinSplitsTheCellsItStraddles) {
     // RM-1's tail_1 alone: 5% thick (0.05 to 0.075 D) in cells of 1/8 and 1/16 D.
-    const Case c = test::mesh_case("mesh_fin", R"(
-[case]
-name = "fin"
-dimension = 3
-[geometry]
-max_level = 4
-[[geometry.part]]
-shape = "fins"
-count = 1
-[domain]
-lo = [16.0, -2.0, -2.0]
-hi = [22.0, 2.0, 2.0]
-root_cells = [3, 2, 2]
-)");
+    const Case c =
+        test::mesh_case_3d("mesh_fin", 4, "[[geometry.part]]\nshape = \"fins\"\ncount = 1",
+                           {"[16.0, -2.0, -2.0]", "[22.0, 2.0, 2.0]", "[3, 2, 2]"});
     MeshSummary s;
     const CartesianMesh<3> m = mesh_and_check<3>("thin fin", c, s);
     EXPECT_GT(s.split_leaves, 10u);
     std::size_t split_cvs = 0;
     for (std::uint8_t f : m.flags) split_cvs += (f & cell_split) ? 1 : 0;
     EXPECT_GE(split_cvs, 2 * s.split_leaves);
-    table().record("thin fin", "split leaves", 0.0, static_cast<double>(s.split_leaves), 1e9);
 }
 
 TEST(BuildMesh, RealCart3dBullet) {
-    const Case c = test::mesh_case("mesh_bullet", R"(
-[case]
-name = "bullet"
-dimension = 3
-[geometry]
-max_level = 6
-[[geometry.part]]
-file = "bullet.tri"
-[domain]
-lo = [-4.0, -6.0, -6.0]
-hi = [12.0, 6.0, 6.0]
-root_cells = [4, 3, 3]
-)",
-                                   {test::shared_dir() / "data/cart3d/bullet.tri"});
+    const Case c = test::mesh_case_3d("mesh_bullet", 6, "[[geometry.part]]\nfile = \"bullet.tri\"",
+                                      {"[-4.0, -6.0, -6.0]", "[12.0, 6.0, 6.0]", "[4, 3, 3]"},
+                                      {test::shared_dir() / "data/cart3d/bullet.tri"});
     MeshSummary s;
     mesh_and_check<3>("bullet.tri", c, s);
 }
 
 /// RM-1 with its canards deflected by `deflection` deg, coarse enough for CI.
 Case rm1_case(const std::string& name, double deflection) {
-    return test::mesh_case(name, fmt::format(R"(
-[case]
-name = "{}"
-dimension = 3
-[geometry]
-max_level = 8
+    return test::mesh_case_3d(name, 8,
+                              fmt::format(R"(
 [[geometry.part]]
 shape = "missile"
 canards = {{ deflection = {} }}
@@ -301,12 +236,9 @@ canards = {{ deflection = {} }}
 max_level = 9
 [geometry.component.canard_right]
 max_level = 9
-[domain]
-lo = [-22.0, -16.0, -16.0]
-hi = [42.0, 16.0, 16.0]
-root_cells = [2, 1, 1]
 )",
-                                             name, deflection));
+                                          deflection),
+                              {"[-22.0, -16.0, -16.0]", "[42.0, 16.0, 16.0]", "[2, 1, 1]"});
 }
 
 TEST(BuildMesh, Rm1AtThreeCanardDeflections) {
@@ -322,22 +254,10 @@ TEST(BuildMesh, Rm1AtThreeCanardDeflections) {
 TEST(BuildMesh, OtherRealCart3dFiles) {
     for (const char* file : {"bullet-components.tri", "ellipsoid-binary-le.lr4.tri"}) {
         SCOPED_TRACE(file);
-        const Case c = test::mesh_case("mesh_real",
-                                       fmt::format(R"(
-[case]
-name = "real"
-dimension = 3
-[geometry]
-max_level = 6
-[[geometry.part]]
-file = "{}"
-[domain]
-lo = [-6.0, -6.0, -6.0]
-hi = [10.0, 6.0, 6.0]
-root_cells = [4, 3, 3]
-)",
-                                                   file),
-                                       {test::shared_dir() / "data/cart3d" / file});
+        const Case c = test::mesh_case_3d("mesh_real", 6,
+                                          fmt::format("[[geometry.part]]\nfile = \"{}\"", file),
+                                          {"[-6.0, -6.0, -6.0]", "[10.0, 6.0, 6.0]", "[4, 3, 3]"},
+                                          {test::shared_dir() / "data/cart3d" / file});
         MeshSummary s;
         mesh_and_check<3>(file, c, s);
     }
@@ -349,42 +269,20 @@ TEST(BuildMesh, CubeShiftedToCellEdgesAndCorners) {
     // corners stay on grid planes, lines and points.
     for (const char* lo : {"[-1.96875, -2.0, -2.0]", "[-1.96875, -1.96875, -2.0]"}) {
         SCOPED_TRACE(lo);
-        const Case c = test::mesh_case("mesh_cube_shifted",
-                                       fmt::format(R"(
-[case]
-name = "cube-shifted"
-dimension = 3
-[geometry]
-max_level = 5
-[[geometry.part]]
-file = "cube_centred.tri"
-[domain]
-lo = {}
-hi = [2.03125, 2.0, 2.0]
-root_cells = [1, 1, 1]
-)",
-                                                   lo),
-                                       {"geometry/cube_centred.tri"});
+        const Case c = test::mesh_case_3d(
+            "mesh_cube_shifted", 5, "[[geometry.part]]\nfile = \"cube_centred.tri\"",
+            {lo, "[2.03125, 2.0, 2.0]", "[1, 1, 1]"}, {"geometry/cube_centred.tri"});
         MeshSummary s;
         mesh_and_check<3>(std::string("cube shifted; domain lo ") + lo, c, s);
     }
 }
 
 TEST(BuildMesh, GeometryOutsideTheDomainIsRefused) {
-    const Case c = test::mesh_case("mesh_outside", R"(
-[case]
-name = "outside"
-dimension = 3
-[geometry]
-max_level = 4
+    const Case c = test::mesh_case_3d("mesh_outside", 4, R"(
 [[geometry.part]]
 shape = "sphere"
 radius = 0.5
 centre = [1.8, 0.0, 0.0]
-[domain]
-lo = [-2.0, -2.0, -2.0]
-hi = [2.0, 2.0, 2.0]
-root_cells = [1, 1, 1]
 )");
     const CaseSurface<3> placed = assemble_case_surface<3>(c, 0);
     MeshSummary s;
@@ -395,25 +293,16 @@ root_cells = [1, 1, 1]
 
 TEST(BuildMesh, CommandWritesMeshAndCellsThatVtkReads) {
     test::FpeTrapsOff traps;
-    const Case c = test::mesh_case("mesh_command", R"(
-[case]
-name = "sphere-command"
-dimension = 3
-[geometry]
-max_level = 4
+    const Case c = test::mesh_case_3d("mesh_command", 4, R"(
 [[geometry.part]]
 shape = "sphere"
 radius = 0.5
 subdivisions = 2
-[domain]
-lo = [-2.0, -2.0, -2.0]
-hi = [2.0, 2.0, 2.0]
-root_cells = [1, 1, 1]
 )");
     const auto dir = c.info.folder;
     run_mesh({c.info.file, 0, dir / "mesh.cwm", dir / "cells.vtu", 3});
     const CartesianMesh<3> m = read_mesh<3>(dir / "mesh.cwm");
-    EXPECT_EQ(m.case_name, "sphere-command");
+    EXPECT_EQ(m.case_name, "mesh_command");
     vtkNew<vtkXMLUnstructuredGridReader> reader;
     reader->SetFileName((dir / "cells.vtu").c_str());
     reader->Update();
