@@ -14,6 +14,7 @@
 #include <atomic>
 #include <chrono>
 #include <limits>
+#include <memory>
 #include <numeric>
 #include <span>
 #include <type_traits>
@@ -134,7 +135,8 @@ CartesianMesh<Dim> build_cut_cell_mesh(const Case& c, const Surface<Dim>& surfac
             cut_leaves.push_back(i);
         }
     summary.cut_leaves = cut_leaves.size();
-    const InsideTest<Dim> inside(wet);
+    // The ray classifier is only needed until the uncut leaves are decided.
+    auto inside = std::make_unique<InsideTest<Dim>>(wet);
     // Exact status of the (perturbed) grid point `point` on the closed box of `leaf`: parity
     // along +x against the facets of the leaves the ray passes through, found by walking
     // face neighbours in +x to the domain boundary.
@@ -257,7 +259,7 @@ CartesianMesh<Dim> build_cut_cell_mesh(const Case& c, const Surface<Dim>& surfac
             if (set_status[root] >= 0) continue;
             const Box<Dim> box = grid.cell_box(tree.key(i));
             const Vec<Dim> centre = 0.5 * (box.lo + box.hi);
-            const InsideVote vote = inside.classify(centre);
+            const InsideVote vote = inside->classify(centre);
             const bool solid = vote.certain ? vote.inside : exact_inside(i, box.lo);
             set_status[root] = solid ? 1 : 0;
         }
@@ -267,6 +269,7 @@ CartesianMesh<Dim> build_cut_cell_mesh(const Case& c, const Surface<Dim>& surfac
                     set_status[static_cast<std::size_t>(find(static_cast<std::int32_t>(i)))];
     }
 
+    inside.reset();
     log_stage("classification", start);
 
     // Control volumes, in leaf (curve) order.
