@@ -1,5 +1,6 @@
 #include "mesher/build_mesh.hpp"
 
+#include "common/core/disjoint_sets.hpp"
 #include "common/core/error.hpp"
 #include "common/log/log.hpp"
 #include "common/log/progress.hpp"
@@ -195,16 +196,8 @@ CartesianMesh<Dim> build_cut_cell_mesh(const Case& c, const Surface<Dim>& surfac
     // takes the exact status of a shared corner; any other set touches the domain boundary
     // (fluid) or is decided by a ray vote at its first leaf's centre.
     {
-        std::vector<std::int32_t> set(n);
-        std::iota(set.begin(), set.end(), 0);
-        auto find = [&](std::int32_t x) {
-            while (set[static_cast<std::size_t>(x)] != x) {
-                auto& p = set[static_cast<std::size_t>(x)];
-                p = set[static_cast<std::size_t>(p)];
-                x = p;
-            }
-            return x;
-        };
+        DisjointSets sets(n);
+        auto find = [&](std::size_t x) { return sets.find(static_cast<std::int32_t>(x)); };
         std::vector<std::size_t> nb;
         std::vector<std::int8_t> set_status(n, -1); // by root
         std::vector<std::size_t> pending_roots;
@@ -213,17 +206,14 @@ CartesianMesh<Dim> build_cut_cell_mesh(const Case& c, const Surface<Dim>& surfac
             for (int f = 0; f < 2 * Dim; ++f) {
                 tree.face_neighbours(i, f, nb);
                 for (std::size_t j : nb)
-                    if (info.cut[j] == LeafInfo::none) {
-                        const auto a = find(static_cast<std::int32_t>(i));
-                        const auto b = find(static_cast<std::int32_t>(j));
-                        if (a != b) set[static_cast<std::size_t>(std::max(a, b))] = std::min(a, b);
-                    }
+                    if (info.cut[j] == LeafInfo::none)
+                        sets.unite(static_cast<std::int32_t>(i), static_cast<std::int32_t>(j));
             }
         }
         // Seeds: corners shared with cut leaves; domain boundary; then ray votes.
         for (std::size_t i = 0; i < n; ++i) {
             if (info.cut[i] != LeafInfo::none) continue;
-            const auto root = static_cast<std::size_t>(find(static_cast<std::int32_t>(i)));
+            const auto root = static_cast<std::size_t>(find(i));
             if (set_status[root] >= 0) continue;
             const Box<Dim> box = grid.cell_box(tree.key(i));
             for (int f = 0; f < 2 * Dim && set_status[root] < 0; ++f) {
@@ -255,7 +245,7 @@ CartesianMesh<Dim> build_cut_cell_mesh(const Case& c, const Surface<Dim>& surfac
             if (set_status[root] < 0) pending_roots.push_back(i);
         }
         for (std::size_t i : pending_roots) {
-            const auto root = static_cast<std::size_t>(find(static_cast<std::int32_t>(i)));
+            const auto root = static_cast<std::size_t>(find(i));
             if (set_status[root] >= 0) continue;
             const Box<Dim> box = grid.cell_box(tree.key(i));
             const Vec<Dim> centre = 0.5 * (box.lo + box.hi);
@@ -265,8 +255,7 @@ CartesianMesh<Dim> build_cut_cell_mesh(const Case& c, const Surface<Dim>& surfac
         }
         for (std::size_t i = 0; i < n; ++i)
             if (info.cut[i] == LeafInfo::none)
-                info.solid[i] =
-                    set_status[static_cast<std::size_t>(find(static_cast<std::int32_t>(i)))];
+                info.solid[i] = set_status[static_cast<std::size_t>(find(i))];
     }
 
     inside.reset();
