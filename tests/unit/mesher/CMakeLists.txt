@@ -3,6 +3,11 @@ cartwheel_add_test(NAME test_mesher SOURCES test_agglomerate.cpp LABELS unit
                    LIBRARIES cartwheel::mesher)
 cartwheel_add_test(NAME test_build_mesh SOURCES test_build_mesh.cpp LABELS unit verification
                    LIBRARIES cartwheel::mesher ${VTK_LIBRARIES})
+# The full-size checks of the same binary (DISABLED_ in a normal run).
+add_test(NAME test_build_mesh_full
+         COMMAND test_build_mesh --gtest_filter=BuildMeshFull.* --gtest_also_run_disabled_tests
+         WORKING_DIRECTORY ${PROJECT_BINARY_DIR})
+set_tests_properties(test_build_mesh_full PROPERTIES LABELS "slow;verification" TIMEOUT 1800)
 add_subdirectory(octree)
 add_subdirectory(cutcell)
 add_subdirectory(surface)

@@ -108,17 +108,18 @@ template <int Dim> int worst_level_jump(const CartesianMesh<Dim>& m) {
     return worst;
 }
 
-template <int Dim>
-CartesianMesh<Dim> mesh_and_check(const std::string& name, const Case& c, MeshSummary& s) {
+template <int Dim> CartesianMesh<Dim> mesh_and_check(const std::string& name, const Case& c,
+                                                     MeshSummary& s,
+                                                     test::ValidationTable& figures = table()) {
     test::FpeTrapsOff traps; // CGAL's filters and Embree compute with infinities on purpose
     const CaseSurface<Dim> placed = assemble_case_surface<Dim>(c, 0);
     CartesianMesh<Dim> m = build_cut_cell_mesh(c, placed.surface, MeshOptions{3}, s);
     EXPECT_EQ(check_mesh(m), "");
     const double balance = (s.fluid_volume + s.body_volume - s.box_volume) / s.box_volume;
-    EXPECT_TRUE(table().record(name, "volume balance (fluid+body-box)/box", 0.0, balance, 1e-10))
+    EXPECT_TRUE(figures.record(name, "volume balance (fluid+body-box)/box", 0.0, balance, 1e-10))
         << balance;
     const double closure = worst_closure(m);
-    EXPECT_TRUE(table().record(name, "worst closure / face area", 0.0, closure, 1e-12)) << closure;
+    EXPECT_TRUE(figures.record(name, "worst closure / face area", 0.0, closure, 1e-12)) << closure;
     EXPECT_LE(worst_level_jump(m), 1);
     for (double v : m.volume) EXPECT_GT(v, 0.0);
     return m;
@@ -226,18 +227,20 @@ TEST(BuildMesh, RealCart3dBullet) {
 }
 
 /// RM-1 with its canards deflected by `deflection` deg, coarse enough for CI.
-Case rm1_case(const std::string& name, double deflection) {
-    return test::mesh_case_3d(name, 8,
+/// RM-1 with its canards deflected by `deflection` deg: body cells at `level`, canards one
+/// level finer (level 8 is coarse enough for CI).
+Case rm1_case(const std::string& name, double deflection, int level = 8) {
+    return test::mesh_case_3d(name, level,
                               fmt::format(R"(
 [[geometry.part]]
 shape = "missile"
 canards = {{ deflection = {} }}
 [geometry.component.canard_left]
-max_level = 9
+max_level = {}
 [geometry.component.canard_right]
-max_level = 9
+max_level = {}
 )",
-                                          deflection),
+                                          deflection, level + 1, level + 1),
                               {"[-22.0, -16.0, -16.0]", "[42.0, 16.0, 16.0]", "[2, 1, 1]"});
 }
 
@@ -248,6 +251,20 @@ TEST(BuildMesh, Rm1AtThreeCanardDeflections) {
         MeshSummary s;
         mesh_and_check<3>(fmt::format("RM-1 canards {} deg", deflection), c, s);
         EXPECT_GT(s.cut_leaves, 10000u);
+    }
+}
+
+// The same checks at about a million cells (body 1/16 D, canards 1/32 D), behind the `slow`
+// label: ctest -L slow (the test binary runs it with --gtest_also_run_disabled_tests).
+TEST(BuildMeshFull, DISABLED_Rm1AtThreeCanardDeflections) {
+    for (double deflection : {0.0, 7.3, 15.0}) {
+        SCOPED_TRACE(deflection);
+        const Case c = rm1_case("rm1_full", deflection, 10);
+        MeshSummary s;
+        static test::ValidationTable full("test_build_mesh_full");
+        mesh_and_check<3>(fmt::format("RM-1 canards {} deg, body level 10", deflection), c, s,
+                          full);
+        EXPECT_GT(s.cut_leaves, 100000u);
     }
 }
 
