@@ -71,8 +71,13 @@ struct ComponentSettings {
 
 /// [geometry]
 struct GeometrySettings {
-    std::vector<GeometryPart> parts;                     ///< at least one
-    ComponentSettings defaults;                          ///< [geometry] max_level, min_level
+    std::vector<GeometryPart> parts; ///< at least one
+    ComponentSettings defaults;      ///< [geometry] max_level, min_level
+    /// Extra levels beyond max_level where the surface normals in a cell turn by more than
+    /// feature_angle_deg (sharp edges, strong curvature); 0 disables. [0, 4].
+    int feature_levels = 1;
+    double feature_angle_deg = 10.0; ///< (0, 180)
+    int buffer_layers = 1;           ///< same-level layers around refined cells, [0, 8]
     std::map<std::string, ComponentSettings> components; ///< [geometry.component.NAME]
     /// The settings of component `name`: its own table's, else the defaults.
     const ComponentSettings& settings_for(const std::string& name) const;

@@ -92,6 +92,9 @@ GeometrySettings read_geometry(TomlTable& t, const CaseInfo& info) {
     g.defaults.min_level = read_level(t, "min_level", 0);
     if (g.defaults.min_level > g.defaults.max_level)
         t.fail("min_level", fmt::format("must be <= max_level = {}", g.defaults.max_level));
+    g.feature_levels = static_cast<int>(t.integer_or("feature_levels", 1, Range::between(0, 4)));
+    g.feature_angle_deg = t.number_or("feature_angle_deg", 10.0, Range{0.0, 180.0, true, true});
+    g.buffer_layers = static_cast<int>(t.integer_or("buffer_layers", 1, Range::between(0, 8)));
 
     std::map<std::string, std::string> producer; // component name -> where it comes from
     std::vector<TomlTable> parts = t.tables("part");

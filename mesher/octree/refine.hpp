@@ -64,7 +64,7 @@ template <int Dim> struct RefineRequest {
 
 /// The request of a case for its (united) surface: per-facet max levels and per-component
 /// min levels from GeometrySettings::settings_for(component name), the [[refine]] regions,
-/// domain.base_level; feature and buffer settings at their defaults.
+/// domain.base_level; feature levels, feature angle and buffer layers from [geometry].
 template <int Dim>
 RefineRequest<Dim> make_refine_request(const Case& c, const Surface<Dim>& surface);
 

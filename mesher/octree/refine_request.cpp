@@ -29,6 +29,9 @@ RefineRequest<Dim> make_refine_request(const Case& c, const Surface<Dim>& surfac
     for (const RefineRegion& region : c.refine)
         request.regions.push_back(region_request<Dim>(region));
     request.base_level = c.domain.base_level;
+    request.feature_levels = c.geometry.feature_levels;
+    request.feature_angle_deg = c.geometry.feature_angle_deg;
+    request.buffer_layers = c.geometry.buffer_layers;
     return request;
 }
 

@@ -154,5 +154,17 @@ TEST(CaseErrors, TomlSyntax) {
         << message;
 }
 
+TEST(CaseErrors, MeshRefinementSettingsAreChecked) {
+    const std::string levels = edited("max_level = 9\n", "max_level = 9\nfeature_levels = 7\n");
+    expect_names(load_error("feature_levels", levels), line_of(levels, "feature_levels"),
+                 "geometry.feature_levels", "must be in [0, 4]");
+    const std::string angle = edited("max_level = 9\n", "max_level = 9\nfeature_angle_deg = 0\n");
+    expect_names(load_error("feature_angle", angle), line_of(angle, "feature_angle_deg"),
+                 "geometry.feature_angle_deg", "must be in (0, 180)");
+    const std::string buffers = edited("max_level = 9\n", "max_level = 9\nbuffer_layers = 2.5\n");
+    expect_names(load_error("buffer_layers", buffers), line_of(buffers, "buffer_layers"),
+                 "geometry.buffer_layers", "expected an integer");
+}
+
 } // namespace
 } // namespace cartwheel
