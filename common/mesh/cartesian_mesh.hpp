@@ -9,8 +9,10 @@
 ///   (same key, region 0, 1, ...). Uncut leaves carry their full box volume and centre.
 /// - A face joins an owner and a neighbour control volume; its unit normal is +e_axis, from
 ///   owner to neighbour (the owner is on the lower side). A neighbour < 0 is a face of the
-///   domain box: -1 - (2 axis + side), side 0 the lower box face. Face areas are fluid
-///   apertures (> 0; faces of zero aperture are not stored).
+///   domain box, -1 - (2 axis + side), side 0 the lower box face: there the owner is the
+///   control volume inside and the normal points out of the domain (-e_axis on a lower box
+///   face, +e_axis on an upper one). Face areas are fluid apertures (> 0; faces of zero
+///   aperture are not stored).
 /// - A wall piece is part of the wetted surface inside a control volume; its area vector points
 ///   out of the fluid, into the body. For every control volume the outward face area vectors
 ///   and its wall area vectors sum to zero.
