@@ -59,8 +59,8 @@ void run_geometry(const GeometryRequest& request) {
 
 void run_check(const CheckRequest& request) {
     Triangulation surface = read_surface(request.input);
-    spdlog::info("{}: {} ({}): {} vertices, {} triangles, {} components", request.input.string(),
-                 to_string(detect_surface_format(request.input)), "read", surface.vertex_count(),
+    spdlog::info("{}: read as {}: {} vertices, {} triangles, {} components", request.input.string(),
+                 to_string(detect_surface_format(request.input)), surface.vertex_count(),
                  surface.facet_count(), surface.components.size());
     if (request.repair) {
         const RepairLog log = repair_surface(surface);
