@@ -1,17 +1,19 @@
 #!/usr/bin/env bash
 # Benchmark of the mesher on the RM-1 missile (issue: 3.4M cells, cut and split cells and
 # multigrid levels included, in at most 20 s on 2 cores, under 300 bytes of peak memory per
-# cell). Prints a table and writes build/benchmarks/mesher_rm1.csv
+# cell). Prints a table and writes BUILD/benchmarks/mesher_rm1.csv
 # (benchmark,case,metric,value,unit,threads,cells). Medians over REPEAT runs (default 3).
-#   benchmarks/mesher_rm1.sh [REPEAT]
+# BUILD is the build directory, build/ unless CARTWHEEL_BUILD_DIR names another.
+#   [CARTWHEEL_BUILD_DIR=DIR] benchmarks/mesher_rm1.sh [REPEAT]
 set -euo pipefail
 top=$(cd "$(dirname "$0")/.." && pwd)
-mesher=$top/build/bin/mesher
+build=${CARTWHEEL_BUILD_DIR:-$top/build}
+mesher=$build/bin/mesher
 [ -x "$mesher" ] || { echo "build first: $mesher is missing" >&2; exit 1; }
 repeat=${1:-3}
-work=$top/build/benchmarks/mesher_rm1
+work=$build/benchmarks/mesher_rm1
 mkdir -p "$work"
-csv=$top/build/benchmarks/mesher_rm1.csv
+csv=$build/benchmarks/mesher_rm1.csv
 echo "benchmark,case,metric,value,unit,threads,cells" > "$csv.tmp"
 
 # The quickstart case (about 1M cells) and a finer one (body 1/32 D, canards 1/256 D,

@@ -5,6 +5,7 @@
 #include "common/log/log.hpp"
 #include "common/log/progress.hpp"
 #include "mesher/agglomerate.hpp"
+#include "mesher/cut_cell_store.hpp"
 #include "mesher/cutcell/cut_cell.hpp"
 #include "mesher/octree/grid.hpp"
 #include "mesher/octree/refine.hpp"
@@ -14,10 +15,13 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <fstream>
 #include <limits>
+#include <malloc.h>
 #include <memory>
 #include <numeric>
 #include <span>
+#include <string>
 #include <type_traits>
 
 #include <fmt/format.h>
@@ -37,6 +41,8 @@ template <int Dim> Coords<Dim> coords(const Vec<Dim>& v) {
 }
 
 template <int Dim> Bounds<Dim> bounds_of(const Box<Dim>& box) { return {box.lo, box.hi}; }
+
+void release_free_memory();
 
 template <int Dim> double box_measure(const Box<Dim>& box) { return (box.hi - box.lo).prod(); }
 
@@ -93,10 +99,187 @@ template <int Dim> struct SidePiece {
     Vec<Dim> centroid;
 };
 
-/// Debug line (mesher -v): time and peak memory after a stage.
+/// Number of control volumes: one per uncut fluid leaf, one per region of a cut leaf.
+template <int Dim>
+std::size_t count_control_volumes(const LeafInfo& info, const CutCellStore<Dim>& cuts) {
+    std::size_t count = 0;
+    for (std::size_t i = 0; i < info.cut.size(); ++i)
+        count += info.cut[i] == LeafInfo::none
+                     ? (info.solid[i] == 1 ? 0 : 1)
+                     : cuts.cell(static_cast<std::size_t>(info.cut[i])).regions();
+    return count;
+}
+
+/// Reserves the control-volume arrays of `mesh` for `cells` cells (exactly: no doubling).
+template <int Dim> void reserve_cells(CartesianMesh<Dim>& mesh, std::size_t cells) {
+    mesh.morton.reserve(cells);
+    mesh.level.reserve(cells);
+    mesh.region.reserve(cells);
+    mesh.flags.reserve(cells);
+    mesh.volume.reserve(cells);
+    mesh.centroid.reserve(cells);
+}
+
+/// Gives the heap's free pages back to the system. glibc keeps what TBB worker threads free in
+/// their own arenas, where the main thread's later allocations cannot reuse it; without this
+/// the peak memory would count results long released.
+void release_free_memory() {
+#if defined(__GLIBC__)
+    malloc_trim(0);
+#endif
+}
+
+/// Per chunk of `cuts`, the last leaf (index in curve order) whose faces read one of the
+/// chunk's cut cells: the largest of the chunk's leaves and of their face neighbours (the face
+/// loop reads a leaf's cut cell only while at that leaf or at a face neighbour).
+template <int Dim>
+std::vector<std::size_t> last_reader_of_chunks(const LinearOctree<Dim>& tree,
+                                               std::span<const std::size_t> cut_leaves,
+                                               const CutCellStore<Dim>& cuts) {
+    std::vector<std::size_t> last(cuts.chunks(), 0);
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, cuts.chunks(), 1),
+                      [&](const tbb::blocked_range<std::size_t>& range) {
+                          std::vector<std::size_t> nb;
+                          for (std::size_t chunk = range.begin(); chunk != range.end(); ++chunk) {
+                              std::size_t reader = 0;
+                              for (std::size_t k = cuts.chunk_begin(chunk);
+                                   k != cuts.chunk_end(chunk); ++k) {
+                                  reader = std::max(reader, cut_leaves[k]);
+                                  for (int f = 0; f < 2 * Dim; ++f) {
+                                      tree.face_neighbours(cut_leaves[k], f, nb);
+                                      for (std::size_t j : nb) reader = std::max(reader, j);
+                                  }
+                              }
+                              last[chunk] = reader;
+                          }
+                      });
+    return last;
+}
+
+/// Releases the chunks of a cut-cell store (all but their walls) as the face loop moves past
+/// their last reader, giving the memory back every `trim_every` chunks.
+template <int Dim> class ChunkReleaser {
+  public:
+    ChunkReleaser(CutCellStore<Dim>& cuts, std::vector<std::size_t> last_reader)
+        : m_cuts(cuts), m_last_reader(std::move(last_reader)), m_order(m_last_reader.size()) {
+        std::iota(m_order.begin(), m_order.end(), std::size_t{0});
+        std::stable_sort(m_order.begin(), m_order.end(), [&](std::size_t a, std::size_t b) {
+            return m_last_reader[a] < m_last_reader[b];
+        });
+    }
+    /// Releases every chunk whose last reader comes before leaf `leaf`.
+    void release_before(std::size_t leaf) {
+        for (; m_next < m_order.size() && m_last_reader[m_order[m_next]] < leaf; ++m_next) {
+            m_cuts.release_all_but_walls(m_order[m_next]);
+            if (++m_since_trim == trim_every) {
+                release_free_memory();
+                m_since_trim = 0;
+            }
+        }
+    }
+
+  private:
+    static constexpr std::size_t trim_every = 32;
+    CutCellStore<Dim>& m_cuts;
+    std::vector<std::size_t> m_last_reader;
+    std::vector<std::size_t> m_order; ///< chunks by last reader
+    std::size_t m_next = 0;
+    std::size_t m_since_trim = 0;
+};
+
+/// A key naming the cell (`code`, `level`) among all cells of every level: the code at the
+/// middle of the cell's code range, code + 2^(Dim (C - level) - 1). A cell's own range holds
+/// its key, and a descendant's key is an odd multiple of a smaller power of two than the
+/// ancestor's, so distinct cells get distinct keys. (At the code level C cells are disjoint and
+/// their codes serve.)
+template <int Dim>
+std::uint64_t cell_group_key(const KeySpace<Dim>& keys, std::uint64_t code, int level) {
+    const std::uint64_t span = keys.span_mask(level);
+    return span == 0 ? code : code | ((span >> 1) + 1);
+}
+
+/// Code and level of the parent of cell (`code`, `level`); a level-0 cell is its own parent.
+template <int Dim> std::pair<std::uint64_t, int> parent_cell(const KeySpace<Dim>& keys,
+                                                             std::uint64_t code, int level) {
+    if (level == 0) return {code, 0};
+    const CellKey<Dim> up = keys.decode(code, level).parent();
+    return {keys.code(up), up.level};
+}
+
+/// Faces between distinct coarse cells of `a`, as (coarse owner, coarse neighbour); domain
+/// faces are dropped. Counted first, so the list is allocated once.
+std::vector<std::array<std::int32_t, 2>>
+coarse_faces_of(const Agglomeration& a, std::span<const std::array<std::int32_t, 2>> faces) {
+    auto coarse = [&](std::int32_t cell) { return a.parent[static_cast<std::size_t>(cell)]; };
+    std::size_t count = 0;
+    for (const auto& [o, nbr] : faces)
+        if (nbr >= 0 && coarse(o) != coarse(nbr)) ++count;
+    std::vector<std::array<std::int32_t, 2>> out;
+    out.reserve(count);
+    for (const auto& [o, nbr] : faces)
+        if (nbr >= 0 && coarse(o) != coarse(nbr)) out.push_back({coarse(o), coarse(nbr)});
+    return out;
+}
+
+/// Step 7: up to `levels` - 1 coarse levels. Each pass groups every control volume with the
+/// others of its parent octree cell (a level-0 cell is its own parent), split by
+/// connectivity; it stops early when nothing coarsens.
+template <int Dim> void add_multigrid_levels(CartesianMesh<Dim>& mesh, const KeySpace<Dim>& keys,
+                                             int levels, MeshSummary& summary) {
+    // Code and level of the current level's cells: the mesh's own for the fine level.
+    std::vector<std::uint64_t> coarse_code;
+    std::vector<std::uint8_t> coarse_level;
+    std::span<const std::uint64_t> code = mesh.morton;
+    std::span<const std::uint8_t> level = mesh.level;
+    std::vector<std::array<std::int32_t, 2>> coarse_faces;
+    std::span<const std::array<std::int32_t, 2>> faces = mesh.face_cells;
+    std::span<const double> volume = mesh.volume;
+    summary.multigrid_cells.push_back(volume.size());
+    for (int pass = 1; pass < levels; ++pass) {
+        std::vector<std::uint64_t> group(code.size());
+        for (std::size_t i = 0; i < code.size(); ++i) {
+            const auto [up_code, up_level] = parent_cell(keys, code[i], level[i]);
+            group[i] = cell_group_key(keys, up_code, up_level);
+        }
+        Agglomeration a = agglomerate(group, faces);
+        std::vector<std::uint64_t>().swap(group);
+        if (static_cast<std::size_t>(a.coarse_count) == code.size()) break; // nothing to do
+        std::vector<std::uint64_t> next_code(static_cast<std::size_t>(a.coarse_count));
+        std::vector<std::uint8_t> next_level(static_cast<std::size_t>(a.coarse_count));
+        for (std::size_t i = 0; i < code.size(); ++i) {
+            const auto [up_code, up_level] = parent_cell(keys, code[i], level[i]);
+            next_code[static_cast<std::size_t>(a.parent[i])] = up_code;
+            next_level[static_cast<std::size_t>(a.parent[i])] = static_cast<std::uint8_t>(up_level);
+        }
+        std::vector<std::array<std::int32_t, 2>> next_faces = coarse_faces_of(a, faces);
+        mesh.coarse_volume.push_back(sum_to_coarse(a, volume));
+        mesh.parent.push_back(std::move(a.parent));
+        volume = mesh.coarse_volume.back();
+        summary.multigrid_cells.push_back(volume.size());
+        coarse_code = std::move(next_code);
+        coarse_level = std::move(next_level);
+        code = coarse_code;
+        level = coarse_level;
+        coarse_faces = std::move(next_faces);
+        faces = coarse_faces;
+        release_free_memory();
+    }
+}
+
+/// Resident memory of the process now (VmRSS), 0 where /proc is not available.
+std::size_t resident_memory_bytes() {
+    std::ifstream status("/proc/self/status");
+    std::string line;
+    while (std::getline(status, line))
+        if (line.rfind("VmRSS:", 0) == 0) return std::stoull(line.substr(6)) * 1024;
+    return 0;
+}
+
+/// Debug line (mesher -v): time, resident and peak memory after a stage.
 void log_stage(const char* stage, std::chrono::steady_clock::time_point start) {
-    spdlog::debug("{:<22} {:7.2f} s, peak memory {:6.0f} MB", stage,
+    spdlog::debug("{:<22} {:7.2f} s, memory {:6.0f} MB, peak {:6.0f} MB", stage,
                   std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(),
+                  static_cast<double>(resident_memory_bytes()) / 1e6,
                   static_cast<double>(peak_memory_bytes()) / 1e6);
 }
 
@@ -109,12 +292,15 @@ CartesianMesh<Dim> build_cut_cell_mesh(const Case& c, const Surface<Dim>& surfac
     const auto start = std::chrono::steady_clock::now();
     if (options.multigrid_levels < 1) throw InputError("multigrid levels must be >= 1");
     const Grid<Dim> grid(c.domain);
+    release_free_memory();
     require_inside_domain(surface, grid, c);
 
     // Step 2: the wetted surface.
     Surface<Dim> wet = surface_union(surface);
+    release_free_memory();
     log_stage("union", start);
-    const RefinedOctree<Dim> octree = build_octree(grid, wet, make_refine_request(c, wet));
+    RefinedOctree<Dim> octree = build_octree(grid, wet, make_refine_request(c, wet));
+    release_free_memory();
     log_stage("octree", start);
     const LinearOctree<Dim>& tree = octree.tree;
     const std::size_t n = tree.size();
@@ -136,16 +322,23 @@ CartesianMesh<Dim> build_cut_cell_mesh(const Case& c, const Surface<Dim>& surfac
             cut_leaves.push_back(i);
         }
     summary.cut_leaves = cut_leaves.size();
-    // The ray classifier is only needed until the uncut leaves are decided.
-    auto inside = std::make_unique<InsideTest<Dim>>(wet);
+    CutCellStore<Dim> cuts(cut_leaves.size());
+    auto octree_facets = [&](std::size_t leaf) { return octree.facets_of(leaf); };
+    auto stored_facets = [&](std::size_t leaf) {
+        return info.cut[leaf] == LeafInfo::none
+                   ? std::span<const std::int32_t>()
+                   : cuts.cell(static_cast<std::size_t>(info.cut[leaf])).facets;
+    };
     // Exact status of the (perturbed) grid point `point` on the closed box of `leaf`: parity
     // along +x against the facets of the leaves the ray passes through, found by walking
     // face neighbours in +x to the domain boundary.
-    auto exact_inside = [&](std::size_t leaf, const Vec<Dim>& point) {
+    // `facets_of(leaf)` gives a leaf's facets: the octree's lists while the cut cells are
+    // computed, the cut cells' own afterwards.
+    auto exact_inside = [&](const auto& facets_of, std::size_t leaf, const Vec<Dim>& point) {
         std::vector<std::int32_t> facets;
         std::vector<std::size_t> next;
         for (std::size_t at = leaf;;) {
-            const auto own = octree.facets_of(at);
+            const auto own = facets_of(at);
             facets.insert(facets.end(), own.begin(), own.end());
             tree.face_neighbours(at, 1, next);
             std::size_t found = LinearOctree<Dim>::npos;
@@ -165,33 +358,42 @@ CartesianMesh<Dim> build_cut_cell_mesh(const Case& c, const Surface<Dim>& surfac
         facets.erase(std::unique(facets.begin(), facets.end()), facets.end());
         return is_inside_perturbed<Dim>(point, wet, facets);
     };
-    std::vector<CutCell<Dim>> cuts(cut_leaves.size());
     std::atomic<std::size_t> seeded{0};
     {
         Progress progress("cut cells", cut_leaves.size());
-        tbb::parallel_for(tbb::blocked_range<std::size_t>(0, cut_leaves.size(), 256),
+        auto compute_chunk = [&](std::size_t chunk, CutCell<Dim>& cell) {
+            for (std::size_t k = cuts.chunk_begin(chunk); k != cuts.chunk_end(chunk); ++k) {
+                const std::size_t leaf = cut_leaves[k];
+                const Box<Dim> box = grid.cell_box(tree.key(leaf));
+                const auto facets = octree.facets_of(leaf);
+                compute_cut_cell(bounds_of(box), wet, facets, false, cell);
+                // No cell edge crossed: the corners take the lo corner's exact status (a ray
+                // vote is unreliable there: the lo corner may lie on the surface).
+                if (cell.used_seed) {
+                    ++seeded;
+                    if (exact_inside(octree_facets, leaf, box.lo))
+                        compute_cut_cell(bounds_of(box), wet, facets, true, cell);
+                }
+                cuts.append(chunk, cell, facets);
+            }
+            cuts.shrink_chunk(chunk);
+            progress.advance(cuts.chunk_end(chunk) - cuts.chunk_begin(chunk));
+        };
+        tbb::parallel_for(tbb::blocked_range<std::size_t>(0, cuts.chunks(), 1),
                           [&](const tbb::blocked_range<std::size_t>& range) {
-                              for (std::size_t k = range.begin(); k != range.end(); ++k) {
-                                  const std::size_t leaf = cut_leaves[k];
-                                  const Box<Dim> box = grid.cell_box(tree.key(leaf));
-                                  const auto facets = octree.facets_of(leaf);
-                                  compute_cut_cell(bounds_of(box), wet, facets, false, cuts[k]);
-                                  // No cell edge crossed: the corners take the lo corner's
-                                  // exact status (a ray vote is unreliable there: the lo
-                                  // corner may lie on the surface).
-                                  if (cuts[k].used_seed) {
-                                      ++seeded;
-                                      if (exact_inside(leaf, box.lo))
-                                          compute_cut_cell(bounds_of(box), wet, facets, true,
-                                                           cuts[k]);
-                                  }
-                              }
-                              progress.advance(range.size());
+                              CutCell<Dim> cell; // reused within the range
+                              for (std::size_t chunk = range.begin(); chunk != range.end(); ++chunk)
+                                  compute_chunk(chunk, cell);
                           });
     }
     summary.seeded_cut_cells = seeded;
+    // The cut cells keep their own facet lists; the octree's are no longer needed.
+    std::vector<std::uint64_t>().swap(octree.facet_offsets);
+    std::vector<std::int32_t>().swap(octree.facet_indices);
     log_stage("cut cells", start);
 
+    // The ray classifier is only needed until the uncut leaves are decided.
+    auto inside = std::make_unique<InsideTest<Dim>>(wet);
     // Step 5: uncut leaves, by connected sets of face neighbours. A set next to a cut leaf
     // takes the exact status of a shared corner; any other set touches the domain boundary
     // (fluid) or is decided by a ray vote at its first leaf's centre.
@@ -226,7 +428,8 @@ CartesianMesh<Dim> build_cut_cell_mesh(const Case& c, const Surface<Dim>& surfac
                     if (info.cut[j] == LeafInfo::none) continue;
                     // A corner of the cut leaf j that lies on the closed box of i.
                     const Box<Dim> other = grid.cell_box(tree.key(j));
-                    const CutCell<Dim>& cell = cuts[static_cast<std::size_t>(info.cut[j])];
+                    const std::uint32_t corner_inside =
+                        cuts.cell(static_cast<std::size_t>(info.cut[j])).corner_inside;
                     for (std::uint32_t corner = 0; corner < (1u << Dim); ++corner) {
                         Vec<Dim> p;
                         bool on_box = true;
@@ -235,7 +438,7 @@ CartesianMesh<Dim> build_cut_cell_mesh(const Case& c, const Surface<Dim>& surfac
                             on_box = on_box && p[a] >= box.lo[a] && p[a] <= box.hi[a];
                         }
                         if (on_box) {
-                            set_status[root] = (cell.corner_inside >> corner) & 1u ? 1 : 0;
+                            set_status[root] = (corner_inside >> corner) & 1u ? 1 : 0;
                             break;
                         }
                     }
@@ -250,7 +453,7 @@ CartesianMesh<Dim> build_cut_cell_mesh(const Case& c, const Surface<Dim>& surfac
             const Box<Dim> box = grid.cell_box(tree.key(i));
             const Vec<Dim> centre = 0.5 * (box.lo + box.hi);
             const InsideVote vote = inside->classify(centre);
-            const bool solid = vote.certain ? vote.inside : exact_inside(i, box.lo);
+            const bool solid = vote.certain ? vote.inside : exact_inside(stored_facets, i, box.lo);
             set_status[root] = solid ? 1 : 0;
         }
         for (std::size_t i = 0; i < n; ++i)
@@ -259,6 +462,7 @@ CartesianMesh<Dim> build_cut_cell_mesh(const Case& c, const Surface<Dim>& surfac
     }
 
     inside.reset();
+    release_free_memory();
     log_stage("classification", start);
 
     // Control volumes, in leaf (curve) order.
@@ -272,6 +476,7 @@ CartesianMesh<Dim> build_cut_cell_mesh(const Case& c, const Surface<Dim>& surfac
     mesh.components = wet.components;
     mesh.case_name = c.info.name;
     info.first_cv.assign(n, LeafInfo::none);
+    reserve_cells(mesh, count_control_volumes(info, cuts));
     for (std::size_t i = 0; i < n; ++i) {
         const Box<Dim> box = grid.cell_box(tree.key(i));
         auto add = [&](double volume, const Vec<Dim>& centroid, std::uint8_t region,
@@ -292,22 +497,25 @@ CartesianMesh<Dim> build_cut_cell_mesh(const Case& c, const Surface<Dim>& surfac
             add(box_measure(box), 0.5 * (box.lo + box.hi), 0, 0);
             continue;
         }
-        const CutCell<Dim>& cell = cuts[static_cast<std::size_t>(info.cut[i])];
-        summary.slivers += cell.slivers.size();
-        if (cell.regions.empty()) {
+        const StoredCutCell<Dim> cell = cuts.cell(static_cast<std::size_t>(info.cut[i]));
+        summary.slivers += cell.slivers();
+        if (cell.regions() == 0) {
             ++summary.solid_leaves;
             continue;
         }
-        if (cell.regions.size() > 1) ++summary.split_leaves;
+        if (cell.regions() > 1) ++summary.split_leaves;
         info.first_cv[i] = static_cast<std::int32_t>(mesh.volume.size());
         const std::uint8_t flags =
-            static_cast<std::uint8_t>(cell_cut | (cell.regions.size() > 1 ? cell_split : 0));
-        for (std::size_t r = 0; r < cell.regions.size(); ++r)
-            add(cell.regions[r].volume, cell.regions[r].centroid, static_cast<std::uint8_t>(r),
+            static_cast<std::uint8_t>(cell_cut | (cell.regions() > 1 ? cell_split : 0));
+        for (std::size_t r = 0; r < cell.regions(); ++r)
+            add(cell.region_volume[r], cell.region_centroid[r], static_cast<std::uint8_t>(r),
                 flags);
     }
 
+    std::vector<std::int8_t>().swap(info.solid); // solid leaves have no control volume now
+
     // Fluid pieces of one side of a face. `sub_face` is the shared face (the finer side's).
+    std::vector<FacePiece<Dim>> sub_face_pieces;
     auto side_pieces = [&](std::size_t leaf, int face, const Bounds<Dim>& sub_face,
                            bool whole_face_is_sub, std::vector<SidePiece<Dim>>& out) {
         out.clear();
@@ -321,7 +529,7 @@ CartesianMesh<Dim> build_cut_cell_mesh(const Case& c, const Surface<Dim>& surfac
             out.push_back({info.first_cv[leaf], -1, area, centre});
             return;
         }
-        const CutCell<Dim>& cell = cuts[static_cast<std::size_t>(info.cut[leaf])];
+        const StoredCutCell<Dim> cell = cuts.cell(static_cast<std::size_t>(info.cut[leaf]));
         auto owner = [&](std::int32_t region) {
             return region >= 0 ? info.first_cv[leaf] + region : region;
         };
@@ -329,10 +537,10 @@ CartesianMesh<Dim> build_cut_cell_mesh(const Case& c, const Surface<Dim>& surfac
             for (const FacePiece<Dim>& p : cell.face_pieces)
                 if (p.face == face) out.push_back({owner(p.region), p.key, p.area, p.centroid});
         } else {
-            std::vector<FacePiece<Dim>> pieces;
-            face_fluid_pieces(bounds_of(box), face, sub_face, wet, octree.facets_of(leaf), cell,
-                              pieces);
-            for (const FacePiece<Dim>& p : pieces)
+            sub_face_pieces.clear();
+            face_fluid_pieces(bounds_of(box), face, sub_face, wet, cell.facets, cell.owners(),
+                              sub_face_pieces);
+            for (const FacePiece<Dim>& p : sub_face_pieces)
                 out.push_back({owner(p.region), p.key, p.area, p.centroid});
         }
     };
@@ -345,8 +553,7 @@ CartesianMesh<Dim> build_cut_cell_mesh(const Case& c, const Surface<Dim>& surfac
         mesh.face_axis.reserve(estimate);
         mesh.face_area.reserve(estimate);
         mesh.face_centroid.reserve(estimate);
-        std::size_t walls = 0;
-        for (const CutCell<Dim>& cell : cuts) walls += cell.walls.size();
+        const std::size_t walls = cuts.wall_count();
         mesh.wall_cell.reserve(walls);
         mesh.wall_component.reserve(walls);
         mesh.wall_area.reserve(walls);
@@ -370,10 +577,9 @@ CartesianMesh<Dim> build_cut_cell_mesh(const Case& c, const Surface<Dim>& surfac
     // exactly; the component is that of the sliver's wall piece facing the same way.
     auto sliver_wall = [&](std::size_t sliver_leaf, std::int32_t sliver, std::int32_t into,
                            const Vec<Dim>& area_vector, const Vec<Dim>& centroid) {
-        const CutCell<Dim>& cell = cuts[static_cast<std::size_t>(info.cut[sliver_leaf])];
         std::int32_t component = -1;
         double best = -std::numeric_limits<double>::infinity();
-        for (const WallPiece<Dim>& w : cell.walls)
+        for (const StoredWall<Dim>& w : cuts.walls(static_cast<std::size_t>(info.cut[sliver_leaf])))
             if (w.region == sliver && w.area_vector.dot(area_vector) > best) {
                 best = w.area_vector.dot(area_vector);
                 component = w.component;
@@ -385,7 +591,9 @@ CartesianMesh<Dim> build_cut_cell_mesh(const Case& c, const Surface<Dim>& surfac
         mesh.wall_centroid.push_back(coords<Dim>(centroid));
         ++summary.sliver_walls;
     };
+    ChunkReleaser<Dim> releaser(cuts, last_reader_of_chunks(tree, cut_leaves, cuts));
     for (std::size_t i = 0; i < n; ++i) {
+        releaser.release_before(i);
         if (info.first_cv[i] == LeafInfo::none && info.cut[i] == LeafInfo::none) continue;
         const Box<Dim> box = grid.cell_box(tree.key(i));
         for (int f = 0; f < 2 * Dim; ++f) {
@@ -457,87 +665,34 @@ CartesianMesh<Dim> build_cut_cell_mesh(const Case& c, const Surface<Dim>& surfac
 
     log_stage("faces", start);
 
-    // Wall pieces of the regions.
-    for (std::size_t k = 0; k < cut_leaves.size(); ++k) {
-        const std::size_t leaf = cut_leaves[k];
-        for (const WallPiece<Dim>& w : cuts[k].walls) {
-            if (w.region < 0) continue; // slivers: their neighbours' walls, above
-            mesh.wall_cell.push_back(info.first_cv[leaf] + w.region);
-            mesh.wall_component.push_back(w.component);
-            mesh.wall_area.push_back(coords<Dim>(w.area_vector));
-            mesh.wall_centroid.push_back(coords<Dim>(w.centroid));
+    // The octree and the faces' share of the cut cells are no longer needed.
+    releaser.release_before(n);
+    octree = RefinedOctree<Dim>{LinearOctree<Dim>(grid.keys()), {}, {}};
+    release_free_memory();
+
+    // Wall pieces of the regions, moved into the mesh one chunk of cut cells at a time.
+    for (std::size_t chunk = 0; chunk < cuts.chunks(); ++chunk) {
+        for (std::size_t k = cuts.chunk_begin(chunk); k != cuts.chunk_end(chunk); ++k) {
+            const std::size_t leaf = cut_leaves[k];
+            for (const StoredWall<Dim>& w : cuts.walls(k)) {
+                if (w.region < 0) continue; // slivers: their neighbours' walls, above
+                mesh.wall_cell.push_back(info.first_cv[leaf] + w.region);
+                mesh.wall_component.push_back(w.component);
+                mesh.wall_area.push_back(coords<Dim>(w.area_vector));
+                mesh.wall_centroid.push_back(coords<Dim>(w.centroid));
+            }
         }
+        cuts.release_chunk(chunk);
+        if (chunk % 32 == 31) release_free_memory();
     }
+    release_free_memory();
 
     log_stage("walls", start);
 
-    // Step 7: coarse levels. Each pass groups every control volume with the others of its
-    // parent octree cell (a level-0 cell is its own parent), split by connectivity.
-    std::vector<CutCell<Dim>>().swap(cuts); // the cut-cell results are in the mesh now
+    // Step 7: coarse levels.
     std::vector<std::int32_t>().swap(info.cut);
-    {
-        std::vector<std::uint64_t> code(mesh.morton.begin(), mesh.morton.end());
-        std::vector<int> level(mesh.level.begin(), mesh.level.end());
-        std::vector<std::array<std::int32_t, 2>> coarse_faces;
-        std::span<const std::array<std::int32_t, 2>> faces = mesh.face_cells;
-        std::span<const double> volume = mesh.volume;
-        summary.multigrid_cells.push_back(volume.size());
-        for (int pass = 1; pass < options.multigrid_levels; ++pass) {
-            // Group ids: control volumes of the same parent cell (code and level), numbered
-            // by sorting, not by a map (a million cells).
-            struct Parent {
-                std::uint64_t code;
-                std::int32_t level;
-                std::int32_t cell;
-            };
-            std::vector<Parent> parents(code.size());
-            for (std::size_t i = 0; i < code.size(); ++i) {
-                const CellKey<Dim> key = grid.keys().decode(code[i], level[i]);
-                const CellKey<Dim> up = level[i] > 0 ? key.parent() : key;
-                parents[i] = {grid.keys().code(up), up.level, static_cast<std::int32_t>(i)};
-            }
-            std::vector<std::uint64_t> parent_code(code.size());
-            std::vector<int> parent_level(code.size());
-            for (const Parent& p : parents) {
-                parent_code[static_cast<std::size_t>(p.cell)] = p.code;
-                parent_level[static_cast<std::size_t>(p.cell)] = p.level;
-            }
-            std::sort(parents.begin(), parents.end(), [](const Parent& a, const Parent& b) {
-                return a.code != b.code ? a.code < b.code : a.level < b.level;
-            });
-            std::vector<std::uint64_t> group(code.size());
-            std::uint64_t id = 0;
-            for (std::size_t k = 0; k < parents.size(); ++k) {
-                if (k > 0 && (parents[k].code != parents[k - 1].code ||
-                              parents[k].level != parents[k - 1].level))
-                    ++id;
-                group[static_cast<std::size_t>(parents[k].cell)] = id;
-            }
-            std::vector<Parent>().swap(parents);
-            const Agglomeration a = agglomerate(group, faces);
-            if (static_cast<std::size_t>(a.coarse_count) == code.size()) break; // nothing to do
-            std::vector<std::uint64_t> coarse_code(static_cast<std::size_t>(a.coarse_count));
-            std::vector<int> coarse_level(static_cast<std::size_t>(a.coarse_count));
-            for (std::size_t i = 0; i < code.size(); ++i) {
-                coarse_code[static_cast<std::size_t>(a.parent[i])] = parent_code[i];
-                coarse_level[static_cast<std::size_t>(a.parent[i])] = parent_level[i];
-            }
-            std::vector<std::array<std::int32_t, 2>> next_faces;
-            for (const auto& [o, nbr] : faces)
-                if (nbr >= 0 && a.parent[static_cast<std::size_t>(o)] !=
-                                    a.parent[static_cast<std::size_t>(nbr)])
-                    next_faces.push_back({a.parent[static_cast<std::size_t>(o)],
-                                          a.parent[static_cast<std::size_t>(nbr)]});
-            mesh.coarse_volume.push_back(sum_to_coarse(a, volume));
-            mesh.parent.push_back(a.parent);
-            volume = mesh.coarse_volume.back();
-            summary.multigrid_cells.push_back(volume.size());
-            code = std::move(coarse_code);
-            level = std::move(coarse_level);
-            coarse_faces = std::move(next_faces);
-            faces = coarse_faces;
-        }
-    }
+    std::vector<std::int32_t>().swap(info.first_cv);
+    add_multigrid_levels(mesh, grid.keys(), options.multigrid_levels, summary);
 
     log_stage("multigrid", start);
     for (double v : mesh.volume) summary.fluid_volume += v;

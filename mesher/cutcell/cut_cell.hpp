@@ -129,6 +129,17 @@ CutCell<Dim> compute_cut_cell(const Bounds<Dim>& box, const Surface<Dim>& surfac
                               std::span<const std::int32_t> facets, bool lo_corner_inside,
                               const CutCellOptions& options = {});
 
+/// What face_fluid_pieces needs of a coarse cell's CutCell to give sub-face pieces their
+/// owners: the corner status, which corners each region and sliver holds, and the owner of each
+/// facet's wall piece. A view: the spans belong to the caller and must outlive its use.
+template <int Dim> struct CellOwners {
+    std::uint32_t corner_inside = 0;               ///< CutCell::corner_inside
+    std::span<const std::uint32_t> region_corners; ///< FluidRegion::corners of every region
+    std::span<const std::uint32_t> sliver_corners; ///< FluidRegion::corners of every sliver
+    std::span<const std::int32_t> wall_facets;     ///< WallPiece::facet of every wall piece
+    std::span<const std::int32_t> wall_regions;    ///< WallPiece::region, in the same order
+};
+
 /// Fluid pieces of a sub-face shared with a finer neighbour: `sub_face` is a degenerate box
 /// (lo[a] == hi[a] == the plane of face `face` of `box`) inside that face, on the finer grid.
 /// Each piece gets its area, centroid, key (as in FacePiece; identical to the finer cell's own
@@ -139,6 +150,13 @@ template <int Dim>
 void face_fluid_pieces(const Bounds<Dim>& box, int face, const Bounds<Dim>& sub_face,
                        const Surface<Dim>& surface, std::span<const std::int32_t> facets,
                        const CutCell<Dim>& cell, std::vector<FacePiece<Dim>>& out);
+
+/// As above, from the owners of the coarse cell's CutCell only (for callers that keep the
+/// cut-cell results compact); the same pieces, bit for bit.
+template <int Dim>
+void face_fluid_pieces(const Bounds<Dim>& box, int face, const Bounds<Dim>& sub_face,
+                       const Surface<Dim>& surface, std::span<const std::int32_t> facets,
+                       const CellOwners<Dim>& cell, std::vector<FacePiece<Dim>>& out);
 
 /// Exact inside test of the perturbed grid point `point` (+ (e0, e1, e2)): parity of the
 /// crossings of the ray from it along +x. `facets` must contain every facet that meets that

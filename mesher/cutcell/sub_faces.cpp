@@ -14,9 +14,9 @@ namespace cutcell_detail {
 namespace {
 
 /// Owner code of facet f's wall in the coarse cell.
-template <int Dim> std::int32_t owner_of_facet(const CutCell<Dim>& cell, std::int32_t f) {
-    for (const WallPiece<Dim>& w : cell.walls)
-        if (w.facet == f) return w.region;
+template <int Dim> std::int32_t owner_of_facet(const CellOwners<Dim>& cell, std::int32_t f) {
+    for (std::size_t w = 0; w < cell.wall_facets.size(); ++w)
+        if (cell.wall_facets[w] == f) return cell.wall_regions[w];
     throw std::runtime_error("face_fluid_pieces: trace of a facet unknown to the coarse cell");
 }
 
@@ -29,7 +29,7 @@ struct Located {
 /// `face`: walk from the face's lowest corner along each other axis in turn to g.
 template <int Dim> Located locate(const Bounds<Dim>& box, int face, const Vec<Dim>& g,
                                   const Surface<Dim>& surface, std::span<const std::int32_t> facets,
-                                  const CutCell<Dim>& cell) {
+                                  const CellOwners<Dim>& cell) {
     const int a = plane_axis(face);
     const std::uint32_t corner = static_cast<std::uint32_t>(plane_side(face)) << a;
     Vec<Dim> cur = box_corner<Dim>(box, corner);
@@ -63,13 +63,13 @@ template <int Dim> Located locate(const Bounds<Dim>& box, int face, const Vec<Di
         r.region = owner_of_facet(cell, last_facet);
         return r;
     }
-    for (std::size_t i = 0; i < cell.regions.size(); ++i)
-        if ((cell.regions[i].corners >> corner) & 1u) {
+    for (std::size_t i = 0; i < cell.region_corners.size(); ++i)
+        if ((cell.region_corners[i] >> corner) & 1u) {
             r.region = static_cast<std::int32_t>(i);
             return r;
         }
-    for (std::size_t i = 0; i < cell.slivers.size(); ++i)
-        if ((cell.slivers[i].corners >> corner) & 1u) {
+    for (std::size_t i = 0; i < cell.sliver_corners.size(); ++i)
+        if ((cell.sliver_corners[i] >> corner) & 1u) {
             r.region = -1 - static_cast<std::int32_t>(i);
             return r;
         }
@@ -83,6 +83,24 @@ template <int Dim>
 void face_fluid_pieces(const Bounds<Dim>& box, int face, const Bounds<Dim>& sub_face,
                        const Surface<Dim>& surface, std::span<const std::int32_t> facets,
                        const CutCell<Dim>& cell, std::vector<FacePiece<Dim>>& out) {
+    std::vector<std::uint32_t> region_corners, sliver_corners;
+    std::vector<std::int32_t> wall_facets, wall_regions;
+    for (const WallPiece<Dim>& w : cell.walls) {
+        wall_facets.push_back(w.facet);
+        wall_regions.push_back(w.region);
+    }
+    for (const FluidRegion<Dim>& r : cell.regions) region_corners.push_back(r.corners);
+    for (const FluidRegion<Dim>& r : cell.slivers) sliver_corners.push_back(r.corners);
+    face_fluid_pieces(box, face, sub_face, surface, facets,
+                      CellOwners<Dim>{cell.corner_inside, region_corners, sliver_corners,
+                                      wall_facets, wall_regions},
+                      out);
+}
+
+template <int Dim>
+void face_fluid_pieces(const Bounds<Dim>& box, int face, const Bounds<Dim>& sub_face,
+                       const Surface<Dim>& surface, std::span<const std::int32_t> facets,
+                       const CellOwners<Dim>& cell, std::vector<FacePiece<Dim>>& out) {
     using namespace cutcell_detail;
     const int a = plane_axis(face);
     Bounds<Dim> fine = sub_face;
@@ -118,6 +136,12 @@ template void face_fluid_pieces<2>(const Bounds<2>&, int, const Bounds<2>&, cons
                                    std::vector<FacePiece<2>>&);
 template void face_fluid_pieces<3>(const Bounds<3>&, int, const Bounds<3>&, const Surface<3>&,
                                    std::span<const std::int32_t>, const CutCell<3>&,
+                                   std::vector<FacePiece<3>>&);
+template void face_fluid_pieces<2>(const Bounds<2>&, int, const Bounds<2>&, const Surface<2>&,
+                                   std::span<const std::int32_t>, const CellOwners<2>&,
+                                   std::vector<FacePiece<2>>&);
+template void face_fluid_pieces<3>(const Bounds<3>&, int, const Bounds<3>&, const Surface<3>&,
+                                   std::span<const std::int32_t>, const CellOwners<3>&,
                                    std::vector<FacePiece<3>>&);
 
 } // namespace cartwheel
