@@ -1,4 +1,24 @@
-# solver: the flow solver (input validation so far) + the thin executable.
+# solver: the flow solver library (cartwheel::solver) and the thin executable.
+#   physics/          the perfect gas, states, non-dimensionalisation
+#   flux/             numerical fluxes (van Leer ALE splitting, HLLC)
+#   boundary/         ghost states: slip walls, far field, symmetry planes
+#   mesh/             the solver's view of a mesh level, built from the mesher's output
+#   reconstruction/   least-squares gradients and limiters
+#   discretization/   the residual (flux balance) of a level
+#   multigrid/        Runge-Kutta smoother, FAS cycles
+#   loads/            forces and moments on the walls
+#   output/           forces.csv, history, VTK, restart files
 cartwheel_stage(NAME solver
   SOURCES
-    solver_inputs.cpp)
+    solver_inputs.cpp
+    mesh/flow_levels.cpp
+    reconstruction/least_squares.cpp
+    reconstruction/limiters.cpp
+    discretization/flux_slots.cpp
+    discretization/level_residual.cpp
+    multigrid/multigrid.cpp
+    loads/loads.cpp
+    output/csv_table.cpp
+    output/restart.cpp
+    settings.cpp
+    steady/steady_solver.cpp)

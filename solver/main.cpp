@@ -2,6 +2,7 @@
 // meshes. Thin shell over the solver library.
 #include "common/cli/program.hpp"
 #include "solver/solver_inputs.hpp"
+#include "solver/steady/steady_solver.hpp"
 
 #include <spdlog/spdlog.h>
 
@@ -23,11 +24,37 @@ int main(int argc, char** argv) {
     app.add_option("--restart", restart_file, "Resume from this restart file")
         ->check(CLI::ExistingFile);
     app.add_option("-o,--output", output_dir, "Output folder (default: the case's output.folder)");
+    int cycles = -1;
+    app.add_option("--cycles", cycles,
+                   "Cycle cap of a steady run (default: the case's time.cycles)")
+        ->check(CLI::NonNegativeNumber);
     add_common_options(app, common);
     return run_program("solver", app, argc, argv, common, [&]() -> int {
         const SolverInputs inputs = validate_solver_inputs(case_file, mesh_file);
         spdlog::info("inputs valid: case '{}' ({}D), mesh {}", inputs.c.info.name,
                      inputs.c.info.dimension, mesh_file);
-        throw NotBuiltYet("the flow solver is not implemented yet; nothing was written");
+        if (inputs.c.time.mode != TimeSettings::Mode::steady)
+            throw NotBuiltYet(
+                "unsteady (dual-time) runs are not implemented yet; nothing was written");
+        SteadyOptions options;
+        options.output_folder =
+            output_dir.empty() ? inputs.c.output.folder : std::filesystem::path(output_dir);
+        if (!restart_file.empty()) options.restart_from = restart_file;
+        options.max_cycles = cycles;
+        options.mesh_id = inputs.mesh_id;
+        const SteadyReport report = inputs.mesh3
+                                        ? solve_steady<3>(inputs.c, *inputs.mesh3, options)
+                                        : solve_steady<2>(inputs.c, *inputs.mesh2, options);
+        std::vector<std::string> loads;
+        for (std::size_t i = 0; i < report.coefficients.size(); ++i)
+            loads.push_back(
+                fmt::format("{} {:.5f}", report.coefficient_names[i], report.coefficients[i]));
+        spdlog::info("loads: {}", fmt::join(loads, ", "));
+        spdlog::info("wrote forces.csv, history.csv and restart.cwr in {}",
+                     options.output_folder.string());
+        if (!report.converged)
+            spdlog::warn("the residual fell {:.2f} orders, not the {} asked for, in {} cycles",
+                         report.orders, inputs.c.time.residual_drop, report.cycles);
+        return exit_ok;
     });
 }

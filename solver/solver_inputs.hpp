@@ -1,10 +1,11 @@
 #pragma once
 /// \file
 /// Validation of the solver's inputs: the case and the mesh it is to run on.
-/// (The flow solver itself comes with the steady-solver work.)
 
 #include "common/casefile/case.hpp"
+#include "common/mesh/cartesian_mesh.hpp"
 
+#include <cstdint>
 #include <filesystem>
 #include <optional>
 
@@ -12,7 +13,10 @@ namespace cartwheel {
 
 struct SolverInputs {
     Case c;
-    std::filesystem::path mesh;
+    std::filesystem::path mesh_file;
+    std::uint64_t mesh_id = 0;             ///< content id of the mesh file
+    std::optional<CartesianMesh<3>> mesh3; ///< the mesh of a 3D case
+    std::optional<CartesianMesh<2>> mesh2; ///< the mesh of a 2D case
 };
 
 /// Loads the case (every key checked) and reads the mesh (a cartwheel mesh of the case's

@@ -9,5 +9,6 @@ cartwheel_module(NAME casefile
     read_geometry.cpp
     read_motion.cpp
     read_physics.cpp
+    read_solver.cpp
     read_time_output.cpp
   PUBLIC_LIBS cartwheel::core cartwheel::shapes cartwheel::motion)

@@ -194,6 +194,25 @@ struct TimeSettings {
     double inner_residual_drop = 3.0; ///< orders of magnitude per physical step
 };
 
+/// [solver]: the numerical method (docs/case-file.md). Names are checked here; the solver
+/// maps them to its own types.
+struct SolverSettings {
+    std::string flux = "van_leer"; ///< "van_leer" (the paper's ALE splitting) or "hllc"
+    int order = 2;                 ///< spatial order: 1 or 2
+    std::string limiter =
+        "venkatakrishnan";          ///< venkatakrishnan, van_albada, barth_jespersen, minmod, none
+    double venkatakrishnan_k = 5.0; ///< Venkatakrishnan's K (> 0)
+    double cfl = 2.0;               ///< pseudo-time CFL number of the Runge-Kutta smoother
+    std::vector<double> rk_coefficients{0.0695, 0.1602, 0.2898, 0.5060, 1.0}; ///< stage alphas
+    int multigrid_levels = 0;       ///< levels used, the fine one included; 0: all in the mesh
+    std::string cycle = "W";        ///< "V" or "W"
+    int pre_smoothing = 1;          ///< RK steps before restriction, per level
+    int post_smoothing = 0;         ///< RK steps after prolongation, per level
+    int coarsest_smoothing = 2;     ///< RK steps on the coarsest level
+    bool full_multigrid = false;    ///< start by converging on the coarse levels first
+    int full_multigrid_cycles = 20; ///< cycles per coarse level of the full-multigrid start
+};
+
 /// [output]
 struct OutputSettings {
     enum class Frame { inertial, body };
@@ -215,6 +234,7 @@ struct Case {
     ReferenceSettings reference;
     MotionSettings motion;
     TimeSettings time;
+    SolverSettings solver;
     OutputSettings output;
     /// reference.length_m / V_inf, when the speed of sound (or temperature) and
     /// reference.length_m are given; required by every time-dependent motion.

@@ -78,6 +78,9 @@ Case load_case(const std::filesystem::path& file) {
         root.fail("", "missing section [time]: the case's motion needs time.mode = \"unsteady\"");
     c.time = read_time(time, c.motion, c.time_scale, context.time_scale_hint);
 
+    std::optional<TomlTable> solver = root.optional_table("solver");
+    c.solver = read_solver(solver);
+
     std::optional<TomlTable> output = root.optional_table("output");
     c.output = read_output(output, c.info);
 

@@ -39,6 +39,8 @@ MotionSettings read_motion(TomlTable& table, const MotionContext& context);
 /// `table` is the [time] section if present.
 TimeSettings read_time(std::optional<TomlTable>& table, const MotionSettings& motion,
                        const std::optional<TimeScale>& scale, const std::string& scale_hint);
+/// `table` is the [solver] section if present.
+SolverSettings read_solver(std::optional<TomlTable>& table);
 OutputSettings read_output(std::optional<TomlTable>& table, const CaseInfo& info);
 
 } // namespace cartwheel::casefile_detail

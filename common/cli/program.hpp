@@ -2,7 +2,8 @@
 /// \file
 /// What every cartwheel executable shares on its command line: -q/--quiet, -v/--verbose,
 /// --threads N, --version, and the error convention (one line "PROGRAM: error: REASON" on
-/// stderr, exit status 1 for bad input, 2 for bad usage, 3 for a stage not built yet, 70 for
+/// stderr, exit status 1 for bad input, 2 for bad usage, 3 for a stage not built yet, 4 for a
+/// computation that diverged (NaN or Inf), 70 for
 /// an internal error).
 
 #include "common/core/error.hpp"
@@ -27,11 +28,19 @@ enum ExitCode : int {
     exit_input_error = 1,
     exit_usage_error = 2,
     exit_not_built = 3,
+    exit_diverged = 4,
     exit_internal_error = 70
 };
 
 /// A stage or feature that a later issue builds; the message says so plainly.
 class NotBuiltYet : public std::runtime_error {
+  public:
+    using std::runtime_error::runtime_error;
+};
+
+/// A computation that failed numerically (a NaN or Inf in the solution): the message names
+/// where and when, and what was saved.
+class NumericalFailure : public std::runtime_error {
   public:
     using std::runtime_error::runtime_error;
 };
@@ -82,6 +91,9 @@ inline int run_program(const std::string& name, CLI::App& app, int argc, char** 
     } catch (const NotBuiltYet& e) {
         std::fprintf(stderr, "%s: not built yet: %s\n", name.c_str(), e.what());
         return exit_not_built;
+    } catch (const NumericalFailure& e) {
+        std::fprintf(stderr, "%s: diverged: %s\n", name.c_str(), e.what());
+        return exit_diverged;
     } catch (const std::exception& e) {
         std::fprintf(stderr, "%s: internal error: %s\n", name.c_str(), e.what());
         return exit_internal_error;

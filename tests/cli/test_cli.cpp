@@ -193,9 +193,20 @@ TEST(Cli, MesherMeshesACase) {
     EXPECT_TRUE(fs::exists(dir / "m.cwm"));
     EXPECT_TRUE(fs::exists(dir / "m.vtu"));
     EXPECT_TRUE(fs::exists(dir / "m_surface.vtp"));
-    // The mesh is what the solver reads: it gets as far as the missing flow solver.
-    Outcome s = run("solver", data("cli/sphere.toml") + " --mesh " + (dir / "m.cwm").string(), dir);
-    EXPECT_EQ(s.status, 3) << s.err;
+    // The mesh is what the solver reads: a few steady cycles on it write the loads, the
+    // history and a restart file.
+    Outcome s = run("solver",
+                    data("cli/sphere.toml") + " --mesh " + (dir / "m.cwm").string() + " -o " +
+                        (dir / "out").string() + " --cycles 4",
+                    dir);
+    EXPECT_EQ(s.status, 0) << s.err;
+    EXPECT_THAT(s.err, HasSubstr("4 cycles"));
+    for (const char* name : {"forces.csv", "history.csv", "restart.cwr"})
+        EXPECT_TRUE(fs::exists(dir / "out" / name)) << name;
+    std::ifstream forces(dir / "out" / "forces.csv");
+    std::string header;
+    std::getline(forces, header);
+    EXPECT_THAT(header, HasSubstr("step,time,phi_deg,delta_deg,CA,CN,CY,Cl,Cm,Cn"));
 
     Outcome bad = run("mesher", data("cli/typo.toml") + " -o " + (dir / "bad.cwm").string(), dir);
     expect_one_line_error(bad, "mesher", 1);
@@ -236,11 +247,15 @@ TEST(Cli, SolverRefusesCaseWithoutFreestream) {
     expect_one_line_error(other, "solver", 1);
     EXPECT_THAT(other.err, HasSubstr("is a mesh of case 'sphere'"));
 
-    Outcome valid =
-        run("solver", data("cli/sphere.toml") + " --mesh " + (dir / "mesh.cwm").string(), dir);
-    EXPECT_EQ(valid.status, 3) << valid.err;
-    EXPECT_THAT(valid.err, HasSubstr("not built yet"));
     EXPECT_EQ(files_in(dir), 1u); // only the mesh we wrote
+
+    Outcome mesh_as_restart =
+        run("solver",
+            data("cli/sphere.toml") + " --mesh " + (dir / "mesh.cwm").string() + " --restart " +
+                (dir / "mesh.cwm").string() + " -o " + (dir / "out").string(),
+            dir);
+    expect_one_line_error(mesh_as_restart, "solver", 1);
+    EXPECT_THAT(mesh_as_restart.err, HasSubstr("restart"));
 }
 
 TEST(Cli, RemapRefusesTruncatedAndForeignFiles) {

@@ -1,0 +1,189 @@
+#include "solver/discretization/level_residual.hpp"
+
+#include "solver/boundary/boundary_states.hpp"
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include <cmath>
+
+namespace cartwheel {
+
+/// Second-order data: the least-squares stencil, and per cell the primitive gradients and the
+/// limiter factors of the last update. Van Albada is edge-based: on interior faces it limits
+/// each side's increment against the jump across the face (van_albada_increment); at domain-box
+/// faces and walls, where there is no cell across, the cell's Venkatakrishnan factors apply.
+template <int Dim> struct LevelResidual<Dim>::Reconstruction {
+    explicit Reconstruction(const FlowLevel<Dim>& level)
+        : stencil(level), gradient(level.cell_count(), PrimitiveGradient<Dim>::Zero()),
+          phi(level.cell_count(), PrimitiveVector<Dim>::Ones()) {}
+    LeastSquaresStencil<Dim> stencil;
+    std::vector<PrimitiveGradient<Dim>> gradient;
+    std::vector<PrimitiveVector<Dim>> phi;
+};
+
+template <int Dim>
+LevelResidual<Dim>::LevelResidual(const FlowLevel<Dim>& level, const Gas& gas,
+                                  const SpatialScheme& scheme, const BoundaryData<Dim>& boundary)
+    : m_level(level), m_gas(gas), m_scheme(scheme), m_boundary(boundary),
+      m_slots(make_flux_slots(level)), m_primitive(level.cell_count()),
+      m_slot_flux(m_slots.total()) {
+    if (scheme.order == 2) m_reconstruction = std::make_unique<Reconstruction>(level);
+}
+
+template <int Dim> LevelResidual<Dim>::~LevelResidual() = default;
+
+template <int Dim>
+PrimitiveVector<Dim> LevelResidual<Dim>::face_value(std::size_t cell, const Vec<Dim>& at) const {
+    if (!m_reconstruction) return m_primitive[cell];
+    return reconstruct<Dim>(m_primitive[cell], m_reconstruction->gradient[cell],
+                            m_reconstruction->phi[cell], at - m_level.centroid[cell]);
+}
+
+template <int Dim> PrimitiveVector<Dim>
+LevelResidual<Dim>::face_value(std::size_t cell, std::size_t across, const Vec<Dim>& at) const {
+    if (!m_reconstruction || m_scheme.limiter != Limiter::van_albada) return face_value(cell, at);
+    const Vec<Dim> offset = at - m_level.centroid[cell];
+    const Vec<Dim> d = m_level.centroid[across] - m_level.centroid[cell];
+    const double t = offset.dot(d) / d.squaredNorm();
+    const PrimitiveVector<Dim> extrapolated = m_reconstruction->gradient[cell] * offset;
+    PrimitiveVector<Dim> v = m_primitive[cell];
+    for (int k = 0; k < Dim + 2; ++k)
+        v[k] += van_albada_increment(extrapolated[k], t * (m_primitive[across][k] - v[k]));
+    return v;
+}
+
+template <int Dim> void LevelResidual<Dim>::update_reconstruction_now() {
+    if (!m_reconstruction) return;
+    Reconstruction& r = *m_reconstruction;
+    compute_gradients<Dim>(r.stencil, m_primitive, r.gradient);
+    if (m_scheme.limiter == Limiter::none) return;
+    LimiterParameters parameters;
+    parameters.venkatakrishnan_k = m_scheme.venkatakrishnan_k;
+    const Limiter cell_limiter =
+        m_scheme.limiter == Limiter::van_albada ? Limiter::venkatakrishnan : m_scheme.limiter;
+    compute_limiters<Dim>(m_level, r.stencil, m_primitive, r.gradient, cell_limiter, parameters,
+                          r.phi);
+}
+
+template <int Dim>
+Primitive<Dim> LevelResidual<Dim>::positive(std::size_t cell, PrimitiveVector<Dim> v) const {
+    if (!(v[0] > 0.0) || !(v[Dim + 1] > 0.0)) {
+        m_fallbacks.fetch_add(1, std::memory_order_relaxed);
+        v = m_primitive[cell];
+    }
+    return to_primitive<Dim>(v);
+}
+
+template <int Dim> void LevelResidual<Dim>::residual(const std::vector<State>& q,
+                                                     std::vector<State>& r,
+                                                     bool update_reconstruction) {
+    const std::size_t cells = m_level.cell_count();
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, cells),
+                      [&](const tbb::blocked_range<std::size_t>& range) {
+                          for (std::size_t c = range.begin(); c != range.end(); ++c)
+                              m_primitive[c] = as_primitive_vector<Dim>(m_gas.primitive<Dim>(q[c]));
+                      });
+    if (update_reconstruction) update_reconstruction_now();
+
+    const FlowLevel<Dim>& L = m_level;
+    const std::size_t first_boundary = m_slots.first_boundary();
+    const std::size_t first_wall = m_slots.first_wall();
+    tbb::parallel_for(
+        tbb::blocked_range<std::size_t>(0, m_slots.total()),
+        [&](const tbb::blocked_range<std::size_t>& range) {
+            for (std::size_t s = range.begin(); s != range.end(); ++s) {
+                if (s < first_boundary) {
+                    const auto owner = static_cast<std::size_t>(L.face_cells[s][0]);
+                    const auto neighbour = static_cast<std::size_t>(L.face_cells[s][1]);
+                    const Vec<Dim>& area = L.face_area[s];
+                    const double a = area.norm();
+                    const Vec<Dim> n = area / a;
+                    const Vec<Dim>& x = L.face_centroid[s];
+                    m_slot_flux[s] =
+                        a * numerical_flux<Dim>(
+                                m_scheme.flux, m_gas,
+                                positive(owner, face_value(owner, neighbour, x)),
+                                positive(neighbour, face_value(neighbour, owner, x)), n, 0.0);
+                } else if (s < first_wall) {
+                    const std::size_t b = s - first_boundary;
+                    const auto cell = static_cast<std::size_t>(L.boundary_cell[b]);
+                    const Vec<Dim>& area = L.boundary_area[b];
+                    const double a = area.norm();
+                    const Vec<Dim> n = area / a;
+                    const Primitive<Dim> inside =
+                        positive(cell, face_value(cell, L.boundary_centroid[b]));
+                    const Primitive<Dim> ghost =
+                        m_boundary.symmetry[L.boundary_side[b]]
+                            ? wall_ghost_state<Dim>(inside, n, Vec<Dim>::Zero())
+                            : farfield_ghost_state<Dim>(m_gas, inside, m_boundary.freestream, n);
+                    m_slot_flux[s] =
+                        a * numerical_flux<Dim>(m_scheme.flux, m_gas, inside, ghost, n, 0.0);
+                } else {
+                    const std::size_t w = s - first_wall;
+                    const auto cell = static_cast<std::size_t>(L.wall_cell[w]);
+                    const Vec<Dim>& area = L.wall_area[w];
+                    const double a = area.norm();
+                    if (!(a > 0.0)) {
+                        m_slot_flux[s].setZero();
+                        continue;
+                    }
+                    const Vec<Dim> n = area / a;
+                    const Primitive<Dim> inside =
+                        positive(cell, face_value(cell, L.wall_centroid[w]));
+                    const Primitive<Dim> ghost = wall_ghost_state<Dim>(inside, n, Vec<Dim>::Zero());
+                    m_slot_flux[s] =
+                        a * numerical_flux<Dim>(m_scheme.flux, m_gas, inside, ghost, n, 0.0);
+                }
+            }
+        });
+
+    r.resize(cells);
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, cells),
+                      [&](const tbb::blocked_range<std::size_t>& range) {
+                          for (std::size_t c = range.begin(); c != range.end(); ++c) {
+                              State sum = State::Zero();
+                              for (auto e = m_slots.offset[c]; e < m_slots.offset[c + 1]; ++e) {
+                                  const auto i = static_cast<std::size_t>(e);
+                                  sum += m_slots.outward[i] *
+                                         m_slot_flux[static_cast<std::size_t>(m_slots.slot[i])];
+                              }
+                              r[c] = sum;
+                          }
+                      });
+}
+
+template <int Dim> void LevelResidual<Dim>::spectral_radius(const std::vector<State>& q,
+                                                            std::vector<double>& lambda) const {
+    const FlowLevel<Dim>& L = m_level;
+    const std::size_t first_boundary = m_slots.first_boundary();
+    const std::size_t first_wall = m_slots.first_wall();
+    lambda.resize(L.cell_count());
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, L.cell_count()),
+                      [&](const tbb::blocked_range<std::size_t>& range) {
+                          for (std::size_t c = range.begin(); c != range.end(); ++c) {
+                              const Primitive<Dim> w = m_gas.primitive<Dim>(q[c]);
+                              const double sound = m_gas.sound_speed(w);
+                              double sum = 0.0;
+                              for (auto e = m_slots.offset[c]; e < m_slots.offset[c + 1]; ++e) {
+                                  const auto s = static_cast<std::size_t>(
+                                      m_slots.slot[static_cast<std::size_t>(e)]);
+                                  const Vec<Dim>& area = s < first_boundary ? L.face_area[s]
+                                                         : s < first_wall
+                                                             ? L.boundary_area[s - first_boundary]
+                                                             : L.wall_area[s - first_wall];
+                                  sum += std::abs(w.u.dot(area)) + sound * area.norm();
+                              }
+                              lambda[c] = sum;
+                          }
+                      });
+}
+
+template <int Dim> std::size_t LevelResidual<Dim>::first_order_cells() const {
+    return m_reconstruction ? m_reconstruction->stencil.first_order_count() : 0;
+}
+
+template class LevelResidual<2>;
+template class LevelResidual<3>;
+
+} // namespace cartwheel

@@ -1,0 +1,111 @@
+#pragma once
+/// \file
+/// The spatial discretisation on one mesh level: R(Q), the net flux out of every control
+/// volume (not divided by its volume), so the semi-discrete equations are V dQ/dt = -R(Q).
+///
+/// - Interior faces: the numerical flux (van Leer ALE splitting or HLLC) between the states
+///   reconstructed on either side at the face centroid.
+/// - Domain-box faces: characteristic far field against the freestream, or a symmetry plane
+///   (a wall at rest) on the sides the case names.
+/// - Wall pieces: the numerical flux between the state reconstructed at the wall centroid and
+///   its mirror image about the wall (moving with the wall's velocity): no mass crosses it,
+///   and its momentum flux is the pressure force on the body.
+/// - Second order: primitive variables (rho, u, p) reconstructed linearly from limited
+///   least-squares gradients; a reconstructed state with rho <= 0 or p <= 0 falls back to the
+///   cell value on that face (counted: positivity_fallbacks()).
+/// Fluxes are computed per slot (flux_slots.hpp) in parallel and gathered per cell.
+
+#include "solver/discretization/flux_slots.hpp"
+#include "solver/flux/numerical_flux.hpp"
+#include "solver/mesh/flow_level.hpp"
+#include "solver/physics/gas.hpp"
+#include "solver/reconstruction/least_squares.hpp"
+#include "solver/reconstruction/limiters.hpp"
+
+#include <array>
+#include <atomic>
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+namespace cartwheel {
+
+/// Spatial scheme of a level.
+struct SpatialScheme {
+    FluxScheme flux = FluxScheme::van_leer;
+    int order = 2; ///< 1: piecewise constant; 2: limited linear reconstruction
+    Limiter limiter = Limiter::venkatakrishnan;
+    double venkatakrishnan_k = 5.0;
+};
+
+/// What the boundaries of the domain see.
+template <int Dim> struct BoundaryData {
+    Primitive<Dim> freestream;
+    std::array<bool, 2 * Dim> symmetry{}; ///< per box side (2 axis + side): symmetry plane
+};
+
+template <int Dim> class LevelResidual {
+  public:
+    using State = Conserved<Dim>;
+
+    /// Keeps a reference to `level` (which must outlive this object).
+    LevelResidual(const FlowLevel<Dim>& level, const Gas& gas, const SpatialScheme& scheme,
+                  const BoundaryData<Dim>& boundary);
+    ~LevelResidual();
+    LevelResidual(const LevelResidual&) = delete;
+    LevelResidual& operator=(const LevelResidual&) = delete;
+
+    /// r = R(q). With `update_reconstruction` false, the gradients and limiters of the last
+    /// update are reused (the Runge-Kutta stages after the first freeze them).
+    void residual(const std::vector<State>& q, std::vector<State>& r, bool update_reconstruction);
+
+    /// Per cell: the sum over its faces, boundary faces and walls of (|u.n| + a) |A|, the
+    /// convective spectral radius; the local pseudo-time step is cfl V / lambda.
+    void spectral_radius(const std::vector<State>& q, std::vector<double>& lambda) const;
+
+    /// The flux of every slot of the last residual() call (flux through the slot's area vector,
+    /// already multiplied by its area). Walls: slots first_wall() onwards.
+    const std::vector<State>& slot_fluxes() const { return m_slot_flux; }
+    const FluxSlots& slots() const { return m_slots; }
+    const FlowLevel<Dim>& level() const { return m_level; }
+    const Gas& gas() const { return m_gas; }
+    const SpatialScheme& scheme() const { return m_scheme; }
+
+    /// Faces (and walls) on which a reconstructed state was not positive, summed over all
+    /// residual() calls since the last reset.
+    std::size_t positivity_fallbacks() const { return m_fallbacks.load(); }
+    void reset_positivity_fallbacks() { m_fallbacks = 0; }
+    /// Cells whose least-squares stencil is degenerate (first order there).
+    std::size_t first_order_cells() const;
+
+  private:
+    struct Reconstruction;
+
+    /// The state of `cell` reconstructed at `at` (cell-based limiter factors).
+    PrimitiveVector<Dim> face_value(std::size_t cell, const Vec<Dim>& at) const;
+    /// The same on an interior face whose other cell is `across` (van Albada's edge form).
+    PrimitiveVector<Dim> face_value(std::size_t cell, std::size_t across, const Vec<Dim>& at) const;
+    /// `v` if its density and pressure are positive, else the cell's own value (counted).
+    Primitive<Dim> positive(std::size_t cell, PrimitiveVector<Dim> v) const;
+    void update_reconstruction_now();
+
+    const FlowLevel<Dim>& m_level;
+    Gas m_gas;
+    SpatialScheme m_scheme;
+    BoundaryData<Dim> m_boundary;
+    FluxSlots m_slots;
+    std::vector<PrimitiveVector<Dim>> m_primitive;
+    std::vector<State> m_slot_flux;
+    std::unique_ptr<Reconstruction> m_reconstruction; ///< null at first order
+    mutable std::atomic<std::size_t> m_fallbacks{0};
+};
+
+template <int Dim> Primitive<Dim> to_primitive(const PrimitiveVector<Dim>& v) {
+    Primitive<Dim> w;
+    w.rho = v[0];
+    w.u = v.template segment<Dim>(1);
+    w.p = v[Dim + 1];
+    return w;
+}
+
+} // namespace cartwheel

@@ -1,0 +1,94 @@
+#pragma once
+/// \file
+/// Van Leer flux-vector splitting (Haenel's total-enthalpy variant) modified for a moving face:
+/// the paper's ALE flux. Conventions (normal, face speed, units): solver/flux/ale_flux.hpp.
+///
+/// Derivation. Seen from a frame that moves with the face, a state has velocity u' = u - s n
+/// and the face is fixed, so the classical splitting applies there with the relative normal
+/// Mach number M = q / a, q = u . n - s. The inertial-frame ALE flux is a fixed linear map of
+/// the moving-frame flux F' (the Galilean transformation of mass, momentum and energy):
+///     F = ( F'_m,  F'_mom + s n F'_m,  F'_E + s n.F'_mom + s^2/2 F'_m ),
+/// and applying the same map to each half F'+ and F'- of Haenel's splitting gives, for |M| < 1,
+///     f+- = +- rho a (M +- 1)^2 / 4                       (split mass flux)
+///     P+- = f+- a (+-2 - M) / gamma = p (M +- 1)^2 (2 -+ M) / 4  (split pressure)
+///     F+- = f+- (1, u, H) + P+- (0, n, s)
+/// with u and H = a^2/(gamma-1) + |u|^2/2 of the inertial frame. Since f+ + f- = rho q and
+/// P+ + P- = p, F+ + F- is the exact ALE flux rho q (1, u, H) + p (0, n, s); for M >= 1,
+/// F+ is the whole ALE flux and F- = 0 (M <= -1: the reverse). f+- and P+- are continuous with
+/// continuous first derivatives in M at M = +-1, so the split fluxes are C1. For s = 0 these
+/// are exactly the classical van Leer mass and momentum fluxes with Haenel's energy flux
+/// f+- H; the only ALE changes are M relative to the face and the pressure work P+- s.
+/// The interface flux is F = F+(left) + F-(right).
+///
+/// Limits: both states must have rho > 0 and p > 0 (no check: the hot face loop). Van Leer's
+/// splitting smears contact and shear waves (it does not resolve a stationary contact).
+
+#include "solver/flux/ale_flux.hpp"
+
+namespace cartwheel {
+
+namespace detail {
+
+/// Adds to `flux` the split flux F+ (Sign = +1) or F- (Sign = -1) of one state.
+template <int Sign, int Dim>
+inline void add_van_leer_split_flux(const Gas& gas, const Primitive<Dim>& w,
+                                    const Vec<Dim>& unit_normal, double face_speed,
+                                    Conserved<Dim>& flux) {
+    static_assert(Sign == 1 || Sign == -1);
+    const double a = gas.sound_speed(w);
+    const double relative_normal_velocity = w.u.dot(unit_normal) - face_speed;
+    const double mach = relative_normal_velocity / a;
+    double mass_flux = 0.0;
+    double pressure_part = 0.0;
+    if (Sign * mach >= 1.0) { // all waves cross the face in this half's direction
+        mass_flux = w.rho * relative_normal_velocity;
+        pressure_part = w.p;
+    } else if (Sign * mach <= -1.0) { // no wave does
+        return;
+    } else {
+        const double shifted = mach + Sign;
+        mass_flux = Sign * 0.25 * w.rho * a * shifted * shifted;
+        pressure_part = mass_flux * a * (2.0 * Sign - mach) / gas.gamma;
+    }
+    flux[0] += mass_flux;
+    flux.template segment<Dim>(1) += mass_flux * w.u + pressure_part * unit_normal;
+    flux[Dim + 1] += mass_flux * gas.total_enthalpy(w) + pressure_part * face_speed;
+}
+
+} // namespace detail
+
+/// Van Leer's forward split flux F+(w) through a face of unit normal `unit_normal` moving with
+/// normal speed `face_speed` (per unit area, non-dimensional). Zero for M <= -1, the exact ALE
+/// flux for M >= 1, where M = (u . n - face_speed) / a.
+template <int Dim>
+inline Conserved<Dim> van_leer_forward_flux(const Gas& gas, const Primitive<Dim>& w,
+                                            const Vec<Dim>& unit_normal, double face_speed) {
+    Conserved<Dim> flux = Conserved<Dim>::Zero();
+    detail::add_van_leer_split_flux<+1>(gas, w, unit_normal, face_speed, flux);
+    return flux;
+}
+
+/// Van Leer's backward split flux F-(w) (see van_leer_forward_flux): zero for M >= 1, the
+/// exact ALE flux for M <= -1; F+(w) + F-(w) is the exact ALE flux of w.
+template <int Dim>
+inline Conserved<Dim> van_leer_backward_flux(const Gas& gas, const Primitive<Dim>& w,
+                                             const Vec<Dim>& unit_normal, double face_speed) {
+    Conserved<Dim> flux = Conserved<Dim>::Zero();
+    detail::add_van_leer_split_flux<-1>(gas, w, unit_normal, face_speed, flux);
+    return flux;
+}
+
+/// The paper's numerical flux F+(left) + F-(right) through a face of unit normal
+/// `unit_normal` (from left to right) moving with normal speed `face_speed` = u_Omega . n; per
+/// unit area, non-dimensional, inertial-frame components (solver/flux/ale_flux.hpp).
+template <int Dim> inline Conserved<Dim> van_leer_flux(const Gas& gas, const Primitive<Dim>& left,
+                                                       const Primitive<Dim>& right,
+                                                       const Vec<Dim>& unit_normal,
+                                                       double face_speed) {
+    Conserved<Dim> flux = Conserved<Dim>::Zero();
+    detail::add_van_leer_split_flux<+1>(gas, left, unit_normal, face_speed, flux);
+    detail::add_van_leer_split_flux<-1>(gas, right, unit_normal, face_speed, flux);
+    return flux;
+}
+
+} // namespace cartwheel

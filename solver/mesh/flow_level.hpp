@@ -1,0 +1,62 @@
+#pragma once
+/// \file
+/// One multigrid level of the mesh as the solver uses it: control volumes, interior faces,
+/// domain-boundary faces and wall pieces, all with area *vectors*, so the fine level (faces
+/// normal to an axis) and the agglomerated coarse levels (faces of any orientation) are the
+/// same type. Built from the mesher's CartesianMesh (common/mesh/cartesian_mesh.hpp) by
+/// make_flow_levels (flow_levels.hpp).
+///
+/// Conventions:
+/// - interior face f joins cells face_cells[f] = {owner, neighbour}; face_area[f] is the area
+///   vector, pointing from the owner into the neighbour; its norm is the fluid aperture.
+/// - boundary face b belongs to cell boundary_cell[b] on domain-box side boundary_side[b]
+///   (2 axis + side, side 0 the lower box face); its area vector points out of the domain.
+/// - wall piece w lies in cell wall_cell[w]; wall_area[w] points out of the fluid, into the
+///   body; wall_component[w] indexes the mesh's components.
+/// - For every cell, the outward area vectors of its interior faces, boundary faces and walls
+///   sum to zero (to round-off).
+/// - parent[i] is the cell of the next coarser level that contains cell i (empty on the
+///   coarsest level).
+/// Lengths in geometry units; volumes are areas in 2D.
+
+#include "common/core/vec.hpp"
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+namespace cartwheel {
+
+template <int Dim> struct FlowLevel {
+    // Cells.
+    std::vector<double> volume;
+    std::vector<Vec<Dim>> centroid;
+    std::vector<std::uint8_t> refinement_level; ///< octree level (fine level; coarse: finest child)
+
+    // Interior faces.
+    std::vector<std::array<std::int32_t, 2>> face_cells;
+    std::vector<Vec<Dim>> face_area;
+    std::vector<Vec<Dim>> face_centroid;
+
+    // Domain-box faces.
+    std::vector<std::int32_t> boundary_cell;
+    std::vector<std::uint8_t> boundary_side;
+    std::vector<Vec<Dim>> boundary_area;
+    std::vector<Vec<Dim>> boundary_centroid;
+
+    // Wall pieces.
+    std::vector<std::int32_t> wall_cell;
+    std::vector<std::int32_t> wall_component;
+    std::vector<Vec<Dim>> wall_area;
+    std::vector<Vec<Dim>> wall_centroid;
+
+    /// Cell of the next coarser level containing each cell (empty on the coarsest).
+    std::vector<std::int32_t> parent;
+
+    std::size_t cell_count() const { return volume.size(); }
+    std::size_t face_count() const { return face_cells.size(); }
+    std::size_t boundary_count() const { return boundary_cell.size(); }
+    std::size_t wall_count() const { return wall_cell.size(); }
+};
+
+} // namespace cartwheel

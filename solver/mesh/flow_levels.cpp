@@ -1,0 +1,211 @@
+#include "solver/mesh/flow_levels.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <numeric>
+#include <stdexcept>
+#include <utility>
+
+namespace cartwheel {
+
+namespace {
+
+template <int Dim> Vec<Dim> to_vec(const Coords<Dim>& c) {
+    Vec<Dim> v;
+    for (int d = 0; d < Dim; ++d) v[d] = c[d];
+    return v;
+}
+
+template <int Dim> FlowLevel<Dim> fine_level(const CartesianMesh<Dim>& mesh) {
+    FlowLevel<Dim> level;
+    const std::size_t n = mesh.cell_count();
+    level.volume = mesh.volume;
+    level.centroid.resize(n);
+    for (std::size_t i = 0; i < n; ++i) level.centroid[i] = to_vec<Dim>(mesh.centroid[i]);
+    level.refinement_level = mesh.level;
+
+    std::size_t boundary = 0;
+    for (const auto& fc : mesh.face_cells) boundary += fc[1] < 0;
+    level.face_cells.reserve(mesh.face_count() - boundary);
+    level.face_area.reserve(mesh.face_count() - boundary);
+    level.face_centroid.reserve(mesh.face_count() - boundary);
+    level.boundary_cell.reserve(boundary);
+    for (std::size_t f = 0; f < mesh.face_count(); ++f) {
+        const int axis = mesh.face_axis[f];
+        Vec<Dim> area = Vec<Dim>::Zero();
+        area[axis] = mesh.face_area[f];
+        const Vec<Dim> centre = to_vec<Dim>(mesh.face_centroid[f]);
+        const auto [owner, neighbour] = mesh.face_cells[f];
+        if (neighbour >= 0) {
+            level.face_cells.push_back({owner, neighbour});
+            level.face_area.push_back(area);
+            level.face_centroid.push_back(centre);
+        } else {
+            const int side = -1 - neighbour; // 2 axis + side
+            level.boundary_cell.push_back(owner);
+            level.boundary_side.push_back(static_cast<std::uint8_t>(side));
+            level.boundary_area.push_back(side % 2 == 0 ? Vec<Dim>(-area) : area);
+            level.boundary_centroid.push_back(centre);
+        }
+    }
+    level.wall_cell = mesh.wall_cell;
+    level.wall_component = mesh.wall_component;
+    level.wall_area.resize(mesh.wall_count());
+    level.wall_centroid.resize(mesh.wall_count());
+    for (std::size_t w = 0; w < mesh.wall_count(); ++w) {
+        level.wall_area[w] = to_vec<Dim>(mesh.wall_area[w]);
+        level.wall_centroid[w] = to_vec<Dim>(mesh.wall_centroid[w]);
+    }
+    return level;
+}
+
+/// Pieces (area vector, centroid) gathered by an integer key; sorted so the result does not
+/// depend on the order of the fine pieces' enumeration beyond their fine order.
+template <int Dim> struct Gathered {
+    std::uint64_t key;
+    Vec<Dim> area;
+    Vec<Dim> weighted_centroid; ///< centroid x |area|
+    double weight;              ///< |area|
+};
+
+template <int Dim> std::vector<Gathered<Dim>> gather(std::vector<Gathered<Dim>> pieces) {
+    std::stable_sort(pieces.begin(), pieces.end(),
+                     [](const auto& a, const auto& b) { return a.key < b.key; });
+    std::vector<Gathered<Dim>> out;
+    for (const auto& p : pieces) {
+        if (!out.empty() && out.back().key == p.key) {
+            out.back().area += p.area;
+            out.back().weighted_centroid += p.weighted_centroid;
+            out.back().weight += p.weight;
+        } else {
+            out.push_back(p);
+        }
+    }
+    return out;
+}
+
+std::uint64_t pair_key(std::uint32_t a, std::uint32_t b) {
+    return (static_cast<std::uint64_t>(a) << 32) | b;
+}
+
+template <int Dim> FlowLevel<Dim> coarse_level(const FlowLevel<Dim>& fine,
+                                               const std::vector<std::int32_t>& parent,
+                                               const std::vector<double>& coarse_volume) {
+    FlowLevel<Dim> level;
+    const std::size_t n = coarse_volume.size();
+    level.volume = coarse_volume;
+    level.centroid.assign(n, Vec<Dim>::Zero());
+    level.refinement_level.assign(n, 255);
+    for (std::size_t i = 0; i < fine.cell_count(); ++i) {
+        const auto p = static_cast<std::size_t>(parent[i]);
+        level.centroid[p] += fine.volume[i] * fine.centroid[i];
+        const int child_level = fine.refinement_level[i];
+        level.refinement_level[p] = static_cast<std::uint8_t>(
+            std::min<int>(level.refinement_level[p], std::max(child_level - 1, 0)));
+    }
+    for (std::size_t p = 0; p < n; ++p) level.centroid[p] /= level.volume[p];
+
+    // Interior faces: by (lower coarse cell, higher coarse cell), area oriented low -> high.
+    std::vector<Gathered<Dim>> faces;
+    faces.reserve(fine.face_count() / 2);
+    for (std::size_t f = 0; f < fine.face_count(); ++f) {
+        auto a =
+            static_cast<std::uint32_t>(parent[static_cast<std::size_t>(fine.face_cells[f][0])]);
+        auto b =
+            static_cast<std::uint32_t>(parent[static_cast<std::size_t>(fine.face_cells[f][1])]);
+        if (a == b) continue;
+        Vec<Dim> area = fine.face_area[f];
+        if (a > b) {
+            std::swap(a, b);
+            area = -area;
+        }
+        const double weight = fine.face_area[f].norm();
+        faces.push_back({pair_key(a, b), area, weight * fine.face_centroid[f], weight});
+    }
+    for (const auto& g : gather(std::move(faces))) {
+        level.face_cells.push_back({static_cast<std::int32_t>(g.key >> 32),
+                                    static_cast<std::int32_t>(g.key & 0xffffffffu)});
+        level.face_area.push_back(g.area);
+        level.face_centroid.push_back(g.weighted_centroid / g.weight);
+    }
+
+    std::vector<Gathered<Dim>> boundary;
+    for (std::size_t b = 0; b < fine.boundary_count(); ++b) {
+        const auto p =
+            static_cast<std::uint32_t>(parent[static_cast<std::size_t>(fine.boundary_cell[b])]);
+        const double weight = fine.boundary_area[b].norm();
+        boundary.push_back({pair_key(p, fine.boundary_side[b]), fine.boundary_area[b],
+                            weight * fine.boundary_centroid[b], weight});
+    }
+    for (const auto& g : gather(std::move(boundary))) {
+        level.boundary_cell.push_back(static_cast<std::int32_t>(g.key >> 32));
+        level.boundary_side.push_back(static_cast<std::uint8_t>(g.key & 0xffu));
+        level.boundary_area.push_back(g.area);
+        level.boundary_centroid.push_back(g.weighted_centroid / g.weight);
+    }
+
+    std::vector<Gathered<Dim>> walls;
+    for (std::size_t w = 0; w < fine.wall_count(); ++w) {
+        const auto p =
+            static_cast<std::uint32_t>(parent[static_cast<std::size_t>(fine.wall_cell[w])]);
+        const double weight = fine.wall_area[w].norm();
+        walls.push_back({pair_key(p, static_cast<std::uint32_t>(fine.wall_component[w])),
+                         fine.wall_area[w], weight * fine.wall_centroid[w], weight});
+    }
+    for (const auto& g : gather(std::move(walls))) {
+        level.wall_cell.push_back(static_cast<std::int32_t>(g.key >> 32));
+        level.wall_component.push_back(static_cast<std::int32_t>(g.key & 0xffffffffu));
+        level.wall_area.push_back(g.area);
+        level.wall_centroid.push_back(g.weight > 0.0 ? Vec<Dim>(g.weighted_centroid / g.weight)
+                                                     : level.centroid[g.key >> 32]);
+    }
+    return level;
+}
+
+} // namespace
+
+template <int Dim>
+std::vector<FlowLevel<Dim>> make_flow_levels(const CartesianMesh<Dim>& mesh, int max_levels) {
+    const int stored = 1 + static_cast<int>(mesh.parent.size());
+    const int count = max_levels <= 0 ? stored : std::min(max_levels, stored);
+    std::vector<FlowLevel<Dim>> levels;
+    levels.reserve(static_cast<std::size_t>(count));
+    levels.push_back(fine_level(mesh));
+    for (int k = 1; k < count; ++k) {
+        const auto& parent = mesh.parent[static_cast<std::size_t>(k - 1)];
+        levels.back().parent = parent;
+        levels.push_back(coarse_level(levels.back(), parent,
+                                      mesh.coarse_volume[static_cast<std::size_t>(k - 1)]));
+    }
+    return levels;
+}
+
+template <int Dim> double worst_closure(const FlowLevel<Dim>& level) {
+    const std::size_t n = level.cell_count();
+    std::vector<Vec<Dim>> sum(n, Vec<Dim>::Zero());
+    std::vector<double> total(n, 0.0);
+    auto add = [&](std::int32_t cell, const Vec<Dim>& area) {
+        sum[static_cast<std::size_t>(cell)] += area;
+        total[static_cast<std::size_t>(cell)] += area.norm();
+    };
+    for (std::size_t f = 0; f < level.face_count(); ++f) {
+        add(level.face_cells[f][0], level.face_area[f]);
+        add(level.face_cells[f][1], -level.face_area[f]);
+    }
+    for (std::size_t b = 0; b < level.boundary_count(); ++b)
+        add(level.boundary_cell[b], level.boundary_area[b]);
+    for (std::size_t w = 0; w < level.wall_count(); ++w)
+        add(level.wall_cell[w], level.wall_area[w]);
+    double worst = 0.0;
+    for (std::size_t i = 0; i < n; ++i)
+        if (total[i] > 0.0) worst = std::max(worst, sum[i].norm() / total[i]);
+    return worst;
+}
+
+template std::vector<FlowLevel<2>> make_flow_levels(const CartesianMesh<2>&, int);
+template std::vector<FlowLevel<3>> make_flow_levels(const CartesianMesh<3>&, int);
+template double worst_closure(const FlowLevel<2>&);
+template double worst_closure(const FlowLevel<3>&);
+
+} // namespace cartwheel

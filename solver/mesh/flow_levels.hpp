@@ -1,0 +1,25 @@
+#pragma once
+/// \file
+/// The solver's multigrid hierarchy, built from the mesher's CartesianMesh: level 0 is the fine
+/// mesh with its faces as area vectors; each coarser level agglomerates the one below through
+/// the mesher's `parent` map. A coarse face between cells P and Q gathers every fine face
+/// joining a child of P to a child of Q (area vectors summed, centroids area-weighted), a
+/// coarse boundary face every fine one of the same box side, a coarse wall every fine wall
+/// piece of the same component; so each coarse cell closes exactly when its children do.
+
+#include "common/mesh/cartesian_mesh.hpp"
+#include "solver/mesh/flow_level.hpp"
+
+#include <vector>
+
+namespace cartwheel {
+
+/// Builds up to `max_levels` levels (0: every level the mesh stores; at least the fine one).
+template <int Dim>
+std::vector<FlowLevel<Dim>> make_flow_levels(const CartesianMesh<Dim>& mesh, int max_levels = 0);
+
+/// Largest |sum of outward area vectors| over the cells of `level`, divided by the cell's
+/// total face area: the closure defect (0 up to round-off on a valid mesh).
+template <int Dim> double worst_closure(const FlowLevel<Dim>& level);
+
+} // namespace cartwheel

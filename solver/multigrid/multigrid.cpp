@@ -1,0 +1,151 @@
+#include "solver/multigrid/multigrid.hpp"
+
+#include <tbb/blocked_range.h>
+#include <tbb/combinable.h>
+#include <tbb/parallel_for.h>
+
+namespace cartwheel {
+
+namespace {
+
+template <typename F> void for_cells(std::size_t n, F&& f) {
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n),
+                      [&](const tbb::blocked_range<std::size_t>& range) {
+                          for (std::size_t i = range.begin(); i != range.end(); ++i) f(i);
+                      });
+}
+
+} // namespace
+
+template <int Dim>
+Multigrid<Dim>::Multigrid(const std::vector<FlowLevel<Dim>>& levels, const Gas& gas,
+                          const SpatialScheme& fine_scheme, const BoundaryData<Dim>& boundary,
+                          const MultigridSettings& settings)
+    : m_gas(gas), m_settings(settings) {
+    SpatialScheme coarse = fine_scheme;
+    coarse.order = 1;
+    m_levels.resize(levels.size());
+    for (std::size_t k = 0; k < levels.size(); ++k) {
+        Level& L = m_levels[k];
+        L.mesh = &levels[k];
+        L.residual = std::make_unique<LevelResidual<Dim>>(levels[k], gas,
+                                                          k == 0 ? fine_scheme : coarse, boundary);
+        const std::size_t n = levels[k].cell_count();
+        const State free = gas.conserved<Dim>(boundary.freestream);
+        L.q.assign(n, free);
+        L.r.assign(n, State::Zero());
+        if (k > 0) {
+            L.forcing.assign(n, State::Zero());
+            L.q_restricted.assign(n, free);
+        }
+    }
+}
+
+template <int Dim> Multigrid<Dim>::~Multigrid() = default;
+
+template <int Dim> bool Multigrid<Dim>::physical(const State& q) const {
+    if (!(q[0] > 0.0)) return false;
+    const double kinetic = 0.5 * q.template segment<Dim>(1).squaredNorm() / q[0];
+    return q[Dim + 1] - kinetic > 0.0;
+}
+
+template <int Dim> void Multigrid<Dim>::evaluate_residual(std::size_t k) {
+    Level& L = m_levels[k];
+    L.residual->residual(L.q, L.r, true);
+    if (L.forced) for_cells(L.r.size(), [&](std::size_t i) { L.r[i] += L.forcing[i]; });
+}
+
+template <int Dim> void Multigrid<Dim>::smooth(std::size_t k) {
+    Level& L = m_levels[k];
+    const std::size_t n = L.q.size();
+    L.q_start = L.q;
+    L.residual->spectral_radius(L.q, L.lambda);
+    const auto& alphas = m_settings.rk_coefficients;
+    tbb::combinable<std::size_t> guards([] { return std::size_t{0}; });
+    for (std::size_t stage = 0; stage < alphas.size(); ++stage) {
+        L.residual->residual(L.q, L.r, stage == 0);
+        const double step = alphas[stage] * m_settings.cfl;
+        for_cells(n, [&](std::size_t i) {
+            State rate = L.r[i];
+            if (L.forced) rate += L.forcing[i];
+            const State next = L.q_start[i] - (step / L.lambda[i]) * rate;
+            if (physical(next)) {
+                L.q[i] = next;
+            } else {
+                L.q[i] = L.q_start[i];
+                ++guards.local();
+            }
+        });
+    }
+    m_guards += guards.combine(std::plus<>());
+}
+
+template <int Dim> void Multigrid<Dim>::restrict_solution(std::size_t k) {
+    Level& fine = m_levels[k];
+    Level& coarse = m_levels[k + 1];
+    const auto& parent = fine.mesh->parent;
+    for (auto& q : coarse.q) q.setZero();
+    for (std::size_t i = 0; i < fine.q.size(); ++i)
+        coarse.q[static_cast<std::size_t>(parent[i])] += fine.mesh->volume[i] * fine.q[i];
+    for (std::size_t p = 0; p < coarse.q.size(); ++p) coarse.q[p] /= coarse.mesh->volume[p];
+}
+
+template <int Dim> void Multigrid<Dim>::prolong_solution(std::size_t k) {
+    Level& fine = m_levels[k];
+    const Level& coarse = m_levels[k + 1];
+    const auto& parent = fine.mesh->parent;
+    for_cells(fine.q.size(),
+              [&](std::size_t i) { fine.q[i] = coarse.q[static_cast<std::size_t>(parent[i])]; });
+}
+
+template <int Dim> void Multigrid<Dim>::cycle(std::size_t top) {
+    for (std::size_t k = 0; k < m_levels.size(); ++k) m_levels[k].forced = k > top;
+    cycle_from(top);
+}
+
+template <int Dim> void Multigrid<Dim>::cycle_from(std::size_t k) {
+    Level& L = m_levels[k];
+    const bool coarsest = k + 1 == m_levels.size();
+    const int steps = coarsest ? m_settings.coarsest_smoothing : m_settings.pre_smoothing;
+    for (int s = 0; s < steps; ++s) smooth(k);
+    if (coarsest) {
+        evaluate_residual(k);
+        return;
+    }
+    evaluate_residual(k);
+
+    // Restrict the state and the residual; the forcing makes the coarse problem reproduce the
+    // fine residual at the restricted state.
+    Level& C = m_levels[k + 1];
+    restrict_solution(k);
+    C.q_restricted = C.q;
+    const auto& parent = L.mesh->parent;
+    for (auto& f : C.forcing) f.setZero();
+    for (std::size_t i = 0; i < L.r.size(); ++i)
+        C.forcing[static_cast<std::size_t>(parent[i])] += L.r[i];
+    std::vector<State> coarse_r;
+    C.residual->residual(C.q, coarse_r, true);
+    for_cells(C.q.size(), [&](std::size_t p) { C.forcing[p] -= coarse_r[p]; });
+    C.forced = true;
+
+    const int visits = (m_settings.w_cycle && k + 2 < m_levels.size()) ? 2 : 1;
+    for (int v = 0; v < visits; ++v) cycle_from(k + 1);
+
+    // Correct by injection; a correction that would make a cell non-positive is dropped there.
+    tbb::combinable<std::size_t> rejected([] { return std::size_t{0}; });
+    for_cells(L.q.size(), [&](std::size_t i) {
+        const auto p = static_cast<std::size_t>(parent[i]);
+        const State next = L.q[i] + (C.q[p] - C.q_restricted[p]);
+        if (physical(next))
+            L.q[i] = next;
+        else
+            ++rejected.local();
+    });
+    m_rejected += rejected.combine(std::plus<>());
+    for (int s = 0; s < m_settings.post_smoothing; ++s) smooth(k);
+}
+
+template class Multigrid<2>;
+template class Multigrid<3>;
+
+} // namespace cartwheel

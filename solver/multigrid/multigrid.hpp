@@ -1,0 +1,95 @@
+#pragma once
+/// \file
+/// Pseudo-time smoothing and FAS multigrid on the agglomerated levels.
+///
+/// Smoother: m-stage Runge-Kutta with local time steps (Jameson), stage k:
+///   Q^(k) = Q^(0) - alpha_k (cfl / lambda) (R(Q^(k-1)) + P),
+/// lambda the convective spectral radius of the cell (level_residual.hpp), P the FAS forcing
+/// (zero on the fine level). Gradients and limiters are computed in the first stage and frozen
+/// in the others. A stage that would leave a cell with rho <= 0 or p <= 0 leaves that cell at
+/// Q^(0) instead (counted: positivity_guards()).
+///
+/// FAS (Brandt; Jameson's multigrid for the Euler equations): on level k after pre-smoothing,
+/// the coarse level k+1 starts from the volume average of the fine state and solves
+///   R_{k+1}(Q) + P_{k+1} = 0,  P_{k+1} = sum over children of (R_k + P_k) - R_{k+1}(Q_{k+1}^0),
+/// then each fine cell adds its coarse cell's change (injection). V-cycles visit each coarse
+/// level once per cycle, W-cycles twice. Coarse levels use the first-order scheme.
+
+#include "solver/discretization/level_residual.hpp"
+#include "solver/mesh/flow_level.hpp"
+
+#include <memory>
+#include <vector>
+
+namespace cartwheel {
+
+struct MultigridSettings {
+    std::vector<double> rk_coefficients{0.0695, 0.1602, 0.2898, 0.5060, 1.0};
+    double cfl = 2.0;
+    bool w_cycle = true;
+    int pre_smoothing = 1;
+    int post_smoothing = 0;
+    int coarsest_smoothing = 2;
+};
+
+template <int Dim> class Multigrid {
+  public:
+    using State = Conserved<Dim>;
+
+    /// `levels` (fine first) must outlive this object; every level is used.
+    Multigrid(const std::vector<FlowLevel<Dim>>& levels, const Gas& gas,
+              const SpatialScheme& fine_scheme, const BoundaryData<Dim>& boundary,
+              const MultigridSettings& settings);
+    ~Multigrid();
+    Multigrid(const Multigrid&) = delete;
+    Multigrid& operator=(const Multigrid&) = delete;
+
+    std::size_t level_count() const { return m_levels.size(); }
+
+    /// The fine-level solution (conserved variables per cell).
+    std::vector<State>& solution() { return m_levels.front().q; }
+    const std::vector<State>& solution() const { return m_levels.front().q; }
+    /// The solution of level k (for full multigrid).
+    std::vector<State>& solution(std::size_t k) { return m_levels[k].q; }
+
+    /// One multigrid cycle starting on level `top` (0: the fine mesh). Afterwards
+    /// fine_residual() holds R(Q) + P of level `top` at the smoothed state, before the
+    /// coarse-grid correction (the figure a cycle is monitored by).
+    void cycle(std::size_t top = 0);
+    /// One smoothing step on level k (its forcing included).
+    void smooth(std::size_t k);
+
+    /// Residual (R + P) of level k at the state where cycle() evaluated it.
+    const std::vector<State>& residual(std::size_t k = 0) const { return m_levels[k].r; }
+    /// Recomputes residual(k) at the current state.
+    void evaluate_residual(std::size_t k = 0);
+    /// Fills the coarse level k+1 with the volume average of level k (full multigrid).
+    void restrict_solution(std::size_t k);
+    /// Level k takes, cell by cell, the state of its coarse cell on level k+1 (full multigrid).
+    void prolong_solution(std::size_t k);
+
+    LevelResidual<Dim>& discretization(std::size_t k = 0) { return *m_levels[k].residual; }
+    /// Cells left unchanged by a stage because it would have made them non-positive.
+    std::size_t positivity_guards() const { return m_guards; }
+    /// Fine cells whose coarse-grid correction was dropped because it made them non-positive.
+    std::size_t rejected_corrections() const { return m_rejected; }
+
+  private:
+    struct Level {
+        const FlowLevel<Dim>* mesh = nullptr;
+        std::unique_ptr<LevelResidual<Dim>> residual;
+        std::vector<State> q, q_start, q_restricted, forcing, r;
+        std::vector<double> lambda;
+        bool forced = false;
+    };
+    void cycle_from(std::size_t k);
+    bool physical(const State& q) const;
+
+    std::vector<Level> m_levels;
+    Gas m_gas;
+    MultigridSettings m_settings;
+    std::size_t m_guards = 0;
+    std::size_t m_rejected = 0;
+};
+
+} // namespace cartwheel

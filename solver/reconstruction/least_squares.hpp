@@ -1,0 +1,141 @@
+#pragma once
+/// \file
+/// Least-squares gradients of the primitive variables on one FlowLevel.
+///
+/// Conventions (stated once here, used by limiters.hpp too):
+/// - Primitive vector v = (rho, u_1 .. u_Dim, p) (PrimitiveVector<Dim>), non-dimensional as in
+///   physics/gas.hpp.
+/// - Gradient layout: one PrimitiveGradient<Dim> per cell, a (Dim + 2) x Dim column-major Eigen
+///   matrix G: row k is variable k of v, column j is d/dx_j. A cell's gradient is Dim (Dim + 2)
+///   contiguous doubles (64 B in 2D, 120 B in 3D), written once by the cell loop; the value
+///   reconstructed at a point x is v_c + G (x - x_c), Dim column axpys on a short vector.
+///   Units: 1 / geometry length times the variable's unit.
+/// - Stencil of cell c: the distinct cells sharing at least one interior face with c (several
+///   faces joining the same pair count once). Domain-box faces and wall pieces contribute no
+///   equation: no ghost value exists when the stencil is built, and the cut cells the walls
+///   bound keep enough fluid neighbours in practice; a cell that does not is first order (below).
+///   (A later option may add the boundary face centroid with the ghost value as one more row.)
+/// - Weights w = 1 / |d|^2, d = x_n - x_c (neighbour centroid minus cell centroid). Each
+///   equation then reads G d/|d| = (v_n - v_c)/|d|, a directional difference quotient, so near
+///   and far neighbours count alike: at a 2:1 refinement jump and around cut cells an
+///   unweighted fit would let the farther (coarser) cells dominate. The normal matrix
+///   M = sum w d d^T = sum of the unit dyads of the neighbour directions is dimensionless,
+///   its trace is the neighbour count and its eigenvalues say how well each direction is
+///   sampled, whatever the cell size: the conditioning test below is purely geometric.
+/// - Gradient G_c = sum_n (v_n - v_c) a_n^T with a_n = w_n M^{-1} d_n, the per-entry weight
+///   vectors precomputed here (units 1 / length). Exact for any linear field, any centroids.
+/// - First-order cells: no neighbour, or lambda_max / lambda_min of M above
+///   LeastSquaresOptions::max_condition (a single neighbour, collinear or nearly collinear
+///   neighbours: a tiny cut cell). Their weights are zero, hence a zero gradient; counted.
+/// - Reconstruction points of cell c, where the solver evaluates the reconstructed state and
+///   the limiters check it: the centroids of its interior faces (every face, in increasing face
+///   index), then of its domain-box faces, then of its wall pieces of nonzero area (a piece of
+///   zero area carries no flux); stored as offsets x_point - x_c.
+
+#include "solver/mesh/flow_level.hpp"
+#include "solver/physics/gas.hpp"
+
+#include <array>
+#include <cstdint>
+#include <span>
+#include <type_traits>
+#include <vector>
+
+namespace cartwheel {
+
+/// Primitive variables as one vector: (rho, u_1 .. u_Dim, p).
+template <int Dim> using PrimitiveVector = Eigen::Matrix<double, Dim + 2, 1>;
+
+/// The primitive vector of `w`.
+template <int Dim> PrimitiveVector<Dim> as_primitive_vector(const Primitive<Dim>& w) {
+    PrimitiveVector<Dim> v;
+    v[0] = w.rho;
+    v.template segment<Dim>(1) = w.u;
+    v[Dim + 1] = w.p;
+    return v;
+}
+
+/// Gradient of the primitive vector: row k = variable k, column j = d/dx_j (see above).
+template <int Dim> using PrimitiveGradient = Eigen::Matrix<double, Dim + 2, Dim>;
+
+/// Settings of the least-squares stencil.
+struct LeastSquaresOptions {
+    /// Largest accepted lambda_max / lambda_min of the weighted normal matrix (> 1). 1 for a
+    /// full Cartesian interior cell and for two neighbours at right angles, 2 for three in a T
+    /// (left, right, up); two neighbours theta apart give (1 + cos theta) / (1 - cos theta),
+    /// so 1e3 accepts angles down to about 3.6 degrees (the gradient across them then carries
+    /// about 16 times the noise of the values; the limiter deals with the rest).
+    double max_condition = 1.0e3;
+};
+
+/// The per-cell least-squares data of one FlowLevel, precomputed once (geometry only).
+/// Holds copies of what it needs: the level may be destroyed afterwards. Cell -> data tables
+/// are CSR, so the gradient and limiter loops run over cells in parallel and each thread writes
+/// only its own cells (deterministic: no scatter, no atomics).
+template <int Dim> class LeastSquaresStencil {
+  public:
+    /// Doubles of the packed symmetric inverse normal matrix: 3 in 2D (xx, xy, yy), 6 in 3D
+    /// (xx, xy, xz, yy, yz, zz).
+    static constexpr int packed_size = Dim * (Dim + 1) / 2;
+
+    /// Builds the stencil of `level`. Throws std::invalid_argument on a face whose cells are out
+    /// of range or equal, or on max_condition <= 1.
+    explicit LeastSquaresStencil(const FlowLevel<Dim>& level,
+                                 const LeastSquaresOptions& options = {});
+
+    std::size_t cell_count() const { return m_first_order.size(); }
+
+    /// Distinct face neighbours of `cell`, in increasing cell index.
+    std::span<const std::int32_t> neighbours(std::size_t cell) const {
+        return {m_neighbour.data() + m_neighbour_start[cell],
+                m_neighbour_start[cell + 1] - m_neighbour_start[cell]};
+    }
+    /// Weight vectors a_n = w_n M^{-1} d_n, one per neighbour (same order); zero when the cell
+    /// is first order. Units 1 / length.
+    std::span<const Vec<Dim>> weights(std::size_t cell) const {
+        return {m_weight.data() + m_neighbour_start[cell],
+                m_neighbour_start[cell + 1] - m_neighbour_start[cell]};
+    }
+    /// Offsets x_point - x_c of the reconstruction points of `cell`: interior faces, then
+    /// domain-box faces, then wall pieces (see the file comment).
+    std::span<const Vec<Dim>> point_offsets(std::size_t cell) const {
+        return {m_point_offset.data() + m_point_start[cell],
+                m_point_start[cell + 1] - m_point_start[cell]};
+    }
+    /// M^{-1} of `cell` (dimensionless; zero for a first-order cell).
+    Eigen::Matrix<double, Dim, Dim> inverse_normal_matrix(std::size_t cell) const;
+    /// lambda_max / lambda_min of M (+infinity when singular or without neighbours).
+    double condition_number(std::size_t cell) const { return m_condition[cell]; }
+    /// True where the stencil is degenerate: zero gradient, first order.
+    bool first_order(std::size_t cell) const { return m_first_order[cell] != 0; }
+    /// Number of first-order cells.
+    std::size_t first_order_count() const { return m_first_order_count; }
+
+  private:
+    std::vector<std::size_t> m_neighbour_start; ///< cell_count + 1 CSR offsets
+    std::vector<std::int32_t> m_neighbour;
+    std::vector<Vec<Dim>> m_weight;
+    std::vector<std::size_t> m_point_start; ///< cell_count + 1 CSR offsets
+    std::vector<Vec<Dim>> m_point_offset;
+    std::vector<std::array<double, packed_size>> m_inverse_normal;
+    std::vector<double> m_condition;
+    std::vector<std::uint8_t> m_first_order;
+    std::size_t m_first_order_count = 0;
+};
+
+/// Least-squares gradients of every cell (parallel over cells with TBB; the result does not
+/// depend on the thread count). `values` and `gradients` have stencil.cell_count() entries
+/// (std::invalid_argument otherwise); gradients are overwritten, zero in first-order cells.
+/// Dim is deduced from the stencil alone, so std::vectors convert to the spans implicitly.
+template <int Dim>
+void compute_gradients(const LeastSquaresStencil<Dim>& stencil,
+                       std::type_identity_t<std::span<const PrimitiveVector<Dim>>> values,
+                       std::type_identity_t<std::span<PrimitiveGradient<Dim>>> gradients);
+
+/// The same from Primitive states.
+template <int Dim>
+void compute_gradients(const LeastSquaresStencil<Dim>& stencil,
+                       std::type_identity_t<std::span<const Primitive<Dim>>> values,
+                       std::type_identity_t<std::span<PrimitiveGradient<Dim>>> gradients);
+
+} // namespace cartwheel

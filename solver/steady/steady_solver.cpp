@@ -1,0 +1,239 @@
+#include "solver/steady/steady_solver.hpp"
+
+#include "common/cli/program.hpp"
+#include "common/log/progress.hpp"
+#include "solver/loads/loads.hpp"
+#include "solver/mesh/flow_levels.hpp"
+#include "solver/multigrid/multigrid.hpp"
+#include "solver/output/csv_table.hpp"
+#include "solver/output/restart.hpp"
+#include "solver/settings.hpp"
+
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+namespace cartwheel {
+
+namespace {
+
+/// L2 norm over cells of R/V, per equation.
+template <int Dim>
+Conserved<Dim> residual_norms(const std::vector<Conserved<Dim>>& r, const FlowLevel<Dim>& level) {
+    Conserved<Dim> sum = Conserved<Dim>::Zero();
+    for (std::size_t i = 0; i < r.size(); ++i) sum += (r[i] / level.volume[i]).cwiseAbs2();
+    return (sum / static_cast<double>(std::max<std::size_t>(r.size(), 1))).cwiseSqrt();
+}
+
+/// First cell whose state or residual is not finite, or -1.
+template <int Dim> std::int64_t first_non_finite(const std::vector<Conserved<Dim>>& q,
+                                                 const std::vector<Conserved<Dim>>& r) {
+    for (std::size_t i = 0; i < q.size(); ++i)
+        if (!q[i].allFinite() || !r[i].allFinite()) return static_cast<std::int64_t>(i);
+    return -1;
+}
+
+std::vector<std::string> history_columns(int dim, const std::vector<std::string>& coefficients) {
+    std::vector<std::string> c{"cycle", "wall_s", "res_rho"};
+    const char* axes[] = {"x", "y", "z"};
+    for (int d = 0; d < dim; ++d) c.push_back(fmt::format("res_rho_u{}", axes[d]));
+    c.push_back("res_rho_E");
+    for (const auto& name : coefficients) c.push_back(name);
+    c.push_back("positivity_guards");
+    c.push_back("reconstruction_fallbacks");
+    return c;
+}
+
+std::vector<std::string> forces_columns(int dim, const std::vector<std::string>& coefficients,
+                                        const std::vector<Component>& components) {
+    std::vector<std::string> c =
+        dim == 3 ? std::vector<std::string>{"step", "time", "phi_deg", "delta_deg"}
+                 : std::vector<std::string>{"step", "time", "alpha_deg"};
+    for (const auto& name : coefficients) c.push_back(name);
+    for (const auto& component : components)
+        for (const auto& name : coefficients) c.push_back(name + "_" + component.name);
+    return c;
+}
+
+} // namespace
+
+template <int Dim> SteadyReport solve_steady(const Case& c, const CartesianMesh<Dim>& mesh,
+                                             const SteadyOptions& options,
+                                             std::vector<Conserved<Dim>>* final_state) {
+    const auto start = std::chrono::steady_clock::now();
+    auto seconds = [&] {
+        return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    };
+    const Gas gas{c.freestream.gamma};
+    const std::vector<FlowLevel<Dim>> levels = make_flow_levels(mesh, c.solver.multigrid_levels);
+    const BoundaryData<Dim> boundary = boundary_data_of<Dim>(c, gas);
+    Multigrid<Dim> mg(levels, gas, spatial_scheme_of(c.solver), boundary,
+                      multigrid_settings_of(c.solver));
+    spdlog::info("solver: {} cells, {} faces, {} walls; {} multigrid level(s)",
+                 levels[0].cell_count(), levels[0].face_count(), levels[0].wall_count(),
+                 levels.size());
+
+    SteadyReport report;
+    report.levels = levels.size();
+    report.coefficient_names = load_coefficient_names(Dim);
+    const std::vector<Component>& components = mesh.components;
+    const bool writing = !options.output_folder.empty();
+    if (writing) std::filesystem::create_directories(options.output_folder);
+    CsvTable history(options.output_folder / "history.csv",
+                     history_columns(Dim, report.coefficient_names));
+    CsvTable forces(options.output_folder / "forces.csv",
+                    forces_columns(Dim, report.coefficient_names, components));
+    const std::filesystem::path restart_path = options.output_folder / "restart.cwr";
+
+    LoadReference reference;
+    reference.dynamic_pressure = 0.5 * c.freestream.mach * c.freestream.mach;
+    reference.area = c.reference.area;
+    reference.length = c.reference.length;
+    reference.alpha_deg = c.freestream.alpha_deg;
+    const double p_inf = boundary.freestream.p;
+    const double delta_deg =
+        c.motion.canards && c.motion.canards->mode == CanardSettings::Mode::fixed
+            ? c.motion.canards->fixed_deg
+            : 0.0;
+
+    std::int64_t cycle = 0;
+    double reference_residual = 0.0;
+    if (options.restart_from) {
+        RestartData<Dim> restart = read_restart<Dim>(*options.restart_from, c.info.name,
+                                                     options.mesh_id, levels[0].cell_count());
+        mg.solution() = std::move(restart.state);
+        cycle = restart.cycle;
+        reference_residual = restart.reference_residual;
+        if (!history.restore(restart.history_csv) || !forces.restore(restart.forces_csv))
+            throw InputError(fmt::format("{}: its tables do not match this case's columns",
+                                         options.restart_from->string()));
+        spdlog::info("resuming from {} at cycle {}", options.restart_from->string(), cycle);
+    } else if (c.solver.full_multigrid && levels.size() > 1) {
+        for (std::size_t k = levels.size() - 1; k >= 1; --k) {
+            for (int i = 0; i < c.solver.full_multigrid_cycles; ++i) mg.cycle(k);
+            mg.prolong_solution(k - 1);
+            spdlog::debug("full multigrid: level {} done", k);
+        }
+    }
+
+    auto save_restart = [&](const std::vector<Conserved<Dim>>& state, std::int64_t at_cycle) {
+        if (!writing) return;
+        RestartData<Dim> data;
+        data.case_name = c.info.name;
+        data.mesh_id = options.mesh_id;
+        data.cycle = at_cycle;
+        data.reference_residual = reference_residual;
+        data.state = state;
+        data.forces_csv = forces.text();
+        data.history_csv = history.text();
+        write_restart(restart_path, data);
+    };
+
+    auto loads_now = [&] {
+        const auto per_component =
+            integrate_wall_loads(mg.discretization(0), p_inf, c.reference.moment_centre,
+                                 std::max<std::size_t>(components.size(), 1));
+        ForceMoment total;
+        for (const auto& l : per_component) total += l;
+        return std::pair{total, per_component};
+    };
+
+    const int cap = options.max_cycles >= 0 ? options.max_cycles : c.time.cycles;
+    const double target = c.time.residual_drop;
+    std::vector<Conserved<Dim>> last_good = mg.solution();
+    Progress progress("steady cycles",
+                      static_cast<std::uint64_t>(std::max(cap - cycle, std::int64_t{0})));
+    while (cycle < cap) {
+        if (c.output.restart_every > 0 && cycle > 0 && cycle % c.output.restart_every == 0)
+            save_restart(mg.solution(), cycle);
+        mg.discretization(0).reset_positivity_fallbacks();
+        mg.cycle(0);
+        ++cycle;
+        const Conserved<Dim> norms = residual_norms<Dim>(mg.residual(0), levels[0]);
+        if (!norms.allFinite()) {
+            const std::int64_t bad = first_non_finite<Dim>(mg.solution(), mg.residual(0));
+            save_restart(last_good, cycle - 1);
+            const auto cell = static_cast<std::size_t>(std::max<std::int64_t>(bad, 0));
+            const Vec<Dim>& x = levels[0].centroid[cell];
+            throw NumericalFailure(
+                fmt::format("cycle {}: non-finite solution in cell {} at ({:.6g}){}", cycle, bad,
+                            fmt::join(std::vector<double>(x.data(), x.data() + Dim), ", "),
+                            writing ? fmt::format("; the state after cycle {} is in {}", cycle - 1,
+                                                  restart_path.string())
+                                    : std::string()));
+        }
+        last_good = mg.solution();
+        if (reference_residual == 0.0) reference_residual = norms[0];
+        report.density_residual.push_back(norms[0]);
+        const auto [total, per_component] = loads_now();
+        const std::vector<double> coefficients = load_coefficients(Dim, total, reference);
+
+        std::vector<double> row{static_cast<double>(cycle), seconds()};
+        for (int e = 0; e < Dim + 2; ++e) row.push_back(norms[e]);
+        row.insert(row.end(), coefficients.begin(), coefficients.end());
+        row.push_back(static_cast<double>(mg.positivity_guards()));
+        row.push_back(static_cast<double>(mg.discretization(0).positivity_fallbacks()));
+        history.add_row(row);
+        std::vector<double> frow =
+            Dim == 3 ? std::vector<double>{static_cast<double>(cycle), 0.0, 0.0, delta_deg}
+                     : std::vector<double>{static_cast<double>(cycle), 0.0, c.freestream.alpha_deg};
+        frow.insert(frow.end(), coefficients.begin(), coefficients.end());
+        if (!components.empty())
+            for (const auto& l : per_component) {
+                const auto cc = load_coefficients(Dim, l, reference);
+                frow.insert(frow.end(), cc.begin(), cc.end());
+            }
+        forces.add_row(frow);
+        report.reconstruction_fallbacks += mg.discretization(0).positivity_fallbacks();
+        progress.advance();
+
+        // A residual that is exactly zero (no flux imbalance anywhere) has converged.
+        const double orders = norms[0] > 0.0 ? std::log10(reference_residual / norms[0])
+                                             : std::numeric_limits<double>::infinity();
+        if (cycle % 25 == 0 || cycle == 1)
+            spdlog::info("cycle {:5d}  res_rho {:.3e} ({:.2f} orders)  {} {:.5f}  {} {:.5f}", cycle,
+                         norms[0], orders, report.coefficient_names[0], coefficients[0],
+                         report.coefficient_names[1], coefficients[1]);
+        if (writing && cycle % 25 == 0) {
+            history.flush();
+            forces.flush();
+        }
+        report.orders = orders;
+        if (orders >= target) {
+            report.converged = true;
+            break;
+        }
+    }
+    report.cycles = static_cast<int>(cycle);
+
+    // Loads of the final state (the residual evaluation also refreshes the wall fluxes).
+    mg.evaluate_residual(0);
+    const auto [total, per_component] = loads_now();
+    report.coefficients = load_coefficients(Dim, total, reference);
+    for (const auto& l : per_component)
+        report.component_coefficients.push_back(load_coefficients(Dim, l, reference));
+    report.positivity_guards = mg.positivity_guards();
+    report.rejected_corrections = mg.rejected_corrections();
+    if (writing) {
+        history.flush();
+        forces.flush();
+        save_restart(mg.solution(), cycle);
+    }
+    report.seconds = seconds();
+    spdlog::info("steady: {} cycles, residual down {:.2f} orders ({}), {:.2f} s", report.cycles,
+                 report.orders, report.converged ? "converged" : "cycle cap reached",
+                 report.seconds);
+    if (final_state) *final_state = mg.solution();
+    return report;
+}
+
+template SteadyReport solve_steady(const Case&, const CartesianMesh<2>&, const SteadyOptions&,
+                                   std::vector<Conserved<2>>*);
+template SteadyReport solve_steady(const Case&, const CartesianMesh<3>&, const SteadyOptions&,
+                                   std::vector<Conserved<3>>*);
+
+} // namespace cartwheel

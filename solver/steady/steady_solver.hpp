@@ -1,0 +1,52 @@
+#pragma once
+/// \file
+/// The steady solve: FAS multigrid cycles (multigrid/multigrid.hpp) from the freestream (or a
+/// full-multigrid start, or a restart) until the density residual has fallen by the case's
+/// time.residual_drop orders of magnitude or time.cycles cycles are done. Per cycle it
+/// records the L2 residual of each equation and the loads (history.csv, forces.csv); at the
+/// end it writes the restart file (and, on request, restarts every output.restart_every
+/// cycles). A NaN or Inf stops the run with NumericalFailure naming the cell and the cycle,
+/// after the last good state was written as the restart file.
+
+#include "common/casefile/case.hpp"
+#include "common/mesh/cartesian_mesh.hpp"
+#include "solver/physics/gas.hpp"
+
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace cartwheel {
+
+struct SteadyOptions {
+    /// Where forces.csv, history.csv and restart.cwr go; empty: write nothing (tests).
+    std::filesystem::path output_folder;
+    std::optional<std::filesystem::path> restart_from;
+    std::uint64_t mesh_id = 0; ///< content id of the mesh file (binds restarts to it)
+    int max_cycles = -1;       ///< overrides time.cycles when >= 0
+};
+
+struct SteadyReport {
+    int cycles = 0;         ///< cycles done in all (a resumed run counts the earlier ones)
+    double orders = 0.0;    ///< log10(first / last density residual)
+    bool converged = false; ///< reached time.residual_drop
+    std::vector<std::string> coefficient_names;
+    std::vector<double> coefficients;                        ///< total, final state
+    std::vector<std::vector<double>> component_coefficients; ///< per mesh component
+    std::vector<double> density_residual;                    ///< per cycle (this run)
+    double seconds = 0.0;
+    std::size_t positivity_guards = 0;        ///< smoother updates refused (rho or p <= 0)
+    std::size_t reconstruction_fallbacks = 0; ///< faces reconstructed at first order for positivity
+    std::size_t rejected_corrections = 0;     ///< coarse-grid corrections refused
+    std::size_t levels = 0;                   ///< multigrid levels used
+};
+
+/// Runs the steady solve of `c` on `mesh`. `final_state`, if given, receives the fine
+/// conserved state (cell order of the mesh).
+template <int Dim> SteadyReport solve_steady(const Case& c, const CartesianMesh<Dim>& mesh,
+                                             const SteadyOptions& options,
+                                             std::vector<Conserved<Dim>>* final_state = nullptr);
+
+} // namespace cartwheel
