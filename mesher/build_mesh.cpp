@@ -296,7 +296,7 @@ CartesianMesh<Dim> build_cut_cell_mesh(const Case& c, const Surface<Dim>& surfac
     require_inside_domain(surface, grid, c);
 
     // Step 2: the wetted surface.
-    Surface<Dim> wet = surface_union(surface);
+    Surface<Dim> wet = surface.facets.empty() ? surface : surface_union(surface);
     release_free_memory();
     log_stage("union", start);
     RefinedOctree<Dim> octree = build_octree(grid, wet, make_refine_request(c, wet));
@@ -392,8 +392,10 @@ CartesianMesh<Dim> build_cut_cell_mesh(const Case& c, const Surface<Dim>& surfac
     std::vector<std::int32_t>().swap(octree.facet_indices);
     log_stage("cut cells", start);
 
-    // The ray classifier is only needed until the uncut leaves are decided.
-    auto inside = std::make_unique<InsideTest<Dim>>(wet);
+    // The ray classifier is only needed until the uncut leaves are decided, and only built
+    // if a set of uncut leaves touches neither a cut leaf nor the boundary (never without a
+    // body: a mesh with no surface is all fluid).
+    std::unique_ptr<InsideTest<Dim>> inside;
     // Step 5: uncut leaves, by connected sets of face neighbours. A set next to a cut leaf
     // takes the exact status of a shared corner; any other set touches the domain boundary
     // (fluid) or is decided by a ray vote at its first leaf's centre.
@@ -452,6 +454,7 @@ CartesianMesh<Dim> build_cut_cell_mesh(const Case& c, const Surface<Dim>& surfac
             if (set_status[root] >= 0) continue;
             const Box<Dim> box = grid.cell_box(tree.key(i));
             const Vec<Dim> centre = 0.5 * (box.lo + box.hi);
+            if (!inside) inside = std::make_unique<InsideTest<Dim>>(wet);
             const InsideVote vote = inside->classify(centre);
             const bool solid = vote.certain ? vote.inside : exact_inside(stored_facets, i, box.lo);
             set_status[root] = solid ? 1 : 0;

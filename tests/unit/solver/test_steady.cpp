@@ -9,6 +9,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <set>
 
 namespace cartwheel {
 namespace {
@@ -105,6 +106,105 @@ residual_drop = 6.0
     EXPECT_TRUE(table.record("wedge 15 deg M2", "shock angle deg", 45.34, shock_angle, 0.5))
         << shock_angle;
 }
+
+} // namespace
+} // namespace cartwheel
+
+namespace cartwheel {
+namespace {
+
+/// A case whose mesh is refined inside a box region (levels 3 to 5) and has no body: the
+/// surface passed to the mesher is empty.
+template <int Dim> Case uniform_flow_case() {
+    const std::string name = "uniform-" + std::to_string(Dim) + "d";
+    const std::string text = Dim == 3 ? R"(
+[case]
+name = "uniform-3d"
+dimension = 3
+[geometry]
+max_level = 5
+[[geometry.part]]
+shape = "sphere"
+radius = 0.1
+[domain]
+lo = [-1.0, -1.0, -1.0]
+hi = [1.0, 1.0, 1.0]
+root_cells = [1, 1, 1]
+base_level = 3
+[[refine]]
+kind = "box"
+lo = [-0.3, -0.2, -0.45]
+hi = [0.25, 0.35, 0.1]
+level = 5
+[freestream]
+mach = 0.7
+alpha_deg = 20.0
+beta_deg = -10.0
+[reference]
+length = 1.0
+area = 1.0
+moment_centre = [0.0, 0.0, 0.0]
+[time]
+cycles = 100
+)"
+                                      : R"(
+[case]
+name = "uniform-2d"
+dimension = 2
+[geometry]
+max_level = 6
+[[geometry.part]]
+shape = "circle"
+radius = 0.1
+[domain]
+lo = [-1.0, -1.0]
+hi = [1.0, 1.0]
+root_cells = [1, 1]
+base_level = 3
+[[refine]]
+kind = "box"
+lo = [-0.3, -0.45]
+hi = [0.25, 0.1]
+level = 6
+[freestream]
+mach = 1.7
+alpha_deg = 30.0
+[reference]
+length = 1.0
+area = 1.0
+moment_centre = [0.0, 0.0]
+[time]
+cycles = 100
+)";
+    return solver_case("solver_" + name, text);
+}
+
+template <int Dim> void expect_uniform_flow_preserved() {
+    const Case c = uniform_flow_case<Dim>();
+    MeshOptions options;
+    MeshSummary summary;
+    const CartesianMesh<Dim> mesh = build_cut_cell_mesh<Dim>(c, Surface<Dim>{}, options, summary);
+    ASSERT_EQ(mesh.wall_count(), 0u);
+    std::set<int> levels(mesh.level.begin(), mesh.level.end());
+    ASSERT_GE(levels.size(), 3u) << "the mesh must have refinement jumps";
+
+    std::vector<Conserved<Dim>> q;
+    SteadyOptions run;
+    run.max_cycles = 100;
+    solve_steady<Dim>(c, mesh, run, &q);
+    const Gas gas{c.freestream.gamma};
+    const Vec3 direction = c.freestream.direction(Dim);
+    const Conserved<Dim> free = gas.conserved<Dim>(
+        freestream_state<Dim>(gas, c.freestream.mach, direction.template head<Dim>()));
+    double worst = 0.0;
+    for (const auto& cell : q) worst = std::max(worst, (cell - free).cwiseAbs().maxCoeff());
+    test::ValidationTable table("test_steady");
+    EXPECT_TRUE(table.record(c.info.name, "max |Q - Q_inf| after 100 cycles", 0.0, worst, 1e-13))
+        << worst;
+}
+
+TEST(SteadySolver, UniformFlowStaysUniform2D) { expect_uniform_flow_preserved<2>(); }
+TEST(SteadySolver, UniformFlowStaysUniform3D) { expect_uniform_flow_preserved<3>(); }
 
 } // namespace
 } // namespace cartwheel
