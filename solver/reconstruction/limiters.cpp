@@ -33,9 +33,17 @@ template <int Dim> PrimitiveVector<Dim> as_vector(const Primitive<Dim>& w) {
     return as_primitive_vector<Dim>(w);
 }
 
-/// Venkatakrishnan's h: the cell's volume^(1/Dim).
-template <int Dim> double cell_size(double volume) {
-    const double v = std::max(volume, 0.0);
+/// Venkatakrishnan's h: the largest distance from the cell's centroid to a neighbour's, which
+/// is the cell size on a uniform grid. Not volume^(1/Dim): a cut cell's fluid volume may be a
+/// tiny fraction of its box, and eps would then vanish there, limiting smooth flow along the
+/// wall as if it were an extremum. volume^(1/Dim) only for a cell without neighbours.
+template <int Dim> double cell_size(const FlowLevel<Dim>& level,
+                                    const LeastSquaresStencil<Dim>& stencil, std::size_t c) {
+    double h = 0.0;
+    for (const std::int32_t n : stencil.neighbours(c))
+        h = std::max(h, (level.centroid[static_cast<std::size_t>(n)] - level.centroid[c]).norm());
+    if (h > 0.0) return h;
+    const double v = std::max(level.volume[c], 0.0);
     return Dim == 2 ? std::sqrt(v) : std::cbrt(v);
 }
 
@@ -87,7 +95,7 @@ void limiters_of(const FlowLevel<Dim>& level, const LeastSquaresStencil<Dim>& st
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, cells, cell_grain),
                       [&](const tbb::blocked_range<std::size_t>& range) {
                           for (std::size_t c = range.begin(); c != range.end(); ++c) {
-                              const double kh = k * cell_size<Dim>(level.volume[c]);
+                              const double kh = k * cell_size<Dim>(level, stencil, c);
                               // eps = sqrt((K h)^3)
                               phi[c] = cell_factors<Dim>(c, stencil, values, gradients[c], limiter,
                                                          kh * std::sqrt(kh));

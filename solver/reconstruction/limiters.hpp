@@ -19,9 +19,11 @@
 ///                     between minmod and Barth-Jespersen, smooth at r = 0; vA(r) <= 2 r keeps
 ///                     it monotone)
 ///   venkatakrishnan   min(1, (d1^2 + eps^2 + 2 d1 d2) / (d1^2 + 2 d2^2 + d1 d2 + eps^2)),
-///                     eps^2 = (K h)^3, h = volume^(1/Dim); differentiable, not strictly
-///                     monotone (eps^2 lets small oscillations through: smooth extrema keep
-///                     second order). The function exceeds 1 exactly when y > 2; it is clipped.
+///                     eps^2 = (K h)^3, h the largest centroid distance to a
+///                     neighbour (the cell size; not volume^(1/Dim), tiny in a cut cell);
+///                     differentiable, not strictly monotone (eps^2 lets small oscillations
+///                     through: smooth extrema keep second order). The function exceeds 1 exactly
+///                     when y > 2; it is clipped.
 ///   none              1
 /// The factor is 1 where d2 = 0 (nothing to limit), 0 at a local extremum (d1 = 0) except for
 /// Venkatakrishnan with eps > 0. Barth-Jespersen, minmod, van Albada (and Venkatakrishnan with

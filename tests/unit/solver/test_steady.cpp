@@ -19,6 +19,12 @@ using test::solver_case;
 
 constexpr double degrees = std::numbers::pi / 180.0;
 
+/// One table for the whole binary (rows of every test; written at exit).
+test::ValidationTable& table() {
+    static test::ValidationTable rows("test_steady");
+    return rows;
+}
+
 TEST(SteadySolver, WedgeObliqueShockMach2) {
     const Case c = solver_case("solver_wedge", R"(
 [case]
@@ -100,18 +106,11 @@ residual_drop = 6.0
     ASSERT_EQ(stations, 4);
     const double shock_angle = angle_sum / stations;
 
-    test::ValidationTable table("test_steady");
-    EXPECT_TRUE(table.record("wedge 15 deg M2", "p2/p1", 2.1947, plateau, 0.005 * 2.1947))
+    EXPECT_TRUE(table().record("wedge 15 deg M2", "p2/p1", 2.1947, plateau, 0.005 * 2.1947))
         << plateau;
-    EXPECT_TRUE(table.record("wedge 15 deg M2", "shock angle deg", 45.34, shock_angle, 0.5))
+    EXPECT_TRUE(table().record("wedge 15 deg M2", "shock angle deg", 45.34, shock_angle, 0.5))
         << shock_angle;
 }
-
-} // namespace
-} // namespace cartwheel
-
-namespace cartwheel {
-namespace {
 
 /// A case whose mesh is refined inside a box region (levels 3 to 5) and has no body: the
 /// surface passed to the mesher is empty.
@@ -198,8 +197,7 @@ template <int Dim> void expect_uniform_flow_preserved() {
         freestream_state<Dim>(gas, c.freestream.mach, direction.template head<Dim>()));
     double worst = 0.0;
     for (const auto& cell : q) worst = std::max(worst, (cell - free).cwiseAbs().maxCoeff());
-    test::ValidationTable table("test_steady");
-    EXPECT_TRUE(table.record(c.info.name, "max |Q - Q_inf| after 100 cycles", 0.0, worst, 1e-13))
+    EXPECT_TRUE(table().record(c.info.name, "max |Q - Q_inf| after 100 cycles", 0.0, worst, 1e-13))
         << worst;
 }
 
