@@ -2,7 +2,8 @@
 # so each module builds and tests on its own. Sources are listed explicitly in each folder.
 #
 #   core      strict TOML access, the shared surface type, binary container, atomic output,
-#             logging and progress, VTK writing helpers
+#             octree cell keys and grid geometry, the mesh container, logging and progress,
+#             VTK writing helpers
 #   geometry  surface file readers/writers, validity checks and repair (CGAL inside)
 #   shapes    parametric shape recipes (spheres, bodies of revolution, fins, canards, airfoils)
 #   motion    roll, canard actuator schedules, pitching oscillation, time scales
@@ -24,6 +25,8 @@ cartwheel_module(NAME core
     io/atomic_output.cpp
     io/container.cpp
     mesh/cartesian_mesh.cpp
+    mesh/cell_key.cpp
+    mesh/grid.cpp
     io/vtk_output.cpp
     log/log.cpp
     log/progress.cpp

@@ -4,10 +4,10 @@
 #include "common/core/error.hpp"
 #include "common/log/log.hpp"
 #include "common/log/progress.hpp"
+#include "common/mesh/grid.hpp"
 #include "mesher/agglomerate.hpp"
 #include "mesher/cut_cell_store.hpp"
 #include "mesher/cutcell/cut_cell.hpp"
-#include "mesher/octree/grid.hpp"
 #include "mesher/octree/refine.hpp"
 #include "mesher/surface/inside.hpp"
 #include "mesher/surface/union.hpp"
@@ -41,6 +41,13 @@ template <int Dim> Coords<Dim> coords(const Vec<Dim>& v) {
 }
 
 template <int Dim> Bounds<Dim> bounds_of(const Box<Dim>& box) { return {box.lo, box.hi}; }
+
+/// The grid of the case's [domain]: its first Dim axes (a 2D case drops z).
+template <int Dim> Grid<Dim> domain_grid(const DomainSettings& domain) {
+    std::array<int, Dim> roots{};
+    for (std::size_t a = 0; a < Dim; ++a) roots[a] = domain.root_cells[a];
+    return Grid<Dim>(domain.lo.template head<Dim>(), domain.hi.template head<Dim>(), roots);
+}
 
 void release_free_memory();
 
@@ -287,11 +294,10 @@ void log_stage(const char* stage, std::chrono::steady_clock::time_point start) {
 
 template <int Dim>
 CartesianMesh<Dim> build_cut_cell_mesh(const Case& c, const Surface<Dim>& surface,
-                                       const MeshOptions& options, MeshSummary& summary,
-                                       Surface<Dim>* united_out) {
+                                       const MeshOptions& options, MeshSummary& summary) {
     const auto start = std::chrono::steady_clock::now();
     if (options.multigrid_levels < 1) throw InputError("multigrid levels must be >= 1");
-    const Grid<Dim> grid(c.domain);
+    const Grid<Dim> grid = domain_grid<Dim>(c.domain);
     release_free_memory();
     require_inside_domain(surface, grid, c);
 
@@ -702,7 +708,7 @@ CartesianMesh<Dim> build_cut_cell_mesh(const Case& c, const Surface<Dim>& surfac
     summary.seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     summary.peak_memory_bytes = peak_memory_bytes();
-    if (united_out) *united_out = std::move(wet);
+    mesh.wetted_surface = std::move(wet);
     return mesh;
 }
 
@@ -727,8 +733,8 @@ void log_mesh_summary(const MeshSummary& s) {
 }
 
 template CartesianMesh<2> build_cut_cell_mesh(const Case&, const Surface<2>&, const MeshOptions&,
-                                              MeshSummary&, Surface<2>*);
+                                              MeshSummary&);
 template CartesianMesh<3> build_cut_cell_mesh(const Case&, const Surface<3>&, const MeshOptions&,
-                                              MeshSummary&, Surface<3>*);
+                                              MeshSummary&);
 
 } // namespace cartwheel

@@ -15,7 +15,7 @@
 namespace cartwheel {
 
 struct MeshOptions {
-    int multigrid_levels = 4; ///< levels in all, the fine one included (>= 1)
+    int multigrid_levels = 6; ///< levels in all, the fine one included (>= 1)
 };
 
 /// What the build found and measured, for the summary and the tests.
@@ -37,12 +37,12 @@ struct MeshSummary {
 };
 
 /// Builds the mesh about `surface` (the case's checked surface at the step) on the case's
-/// domain. `united`, if given, receives the wetted surface (the union) for output.
+/// domain. The mesh carries the wetted surface it was cut by (the union, its
+/// `wetted_surface`) for the solver's surface output.
 /// Throws InputError if the geometry leaves the domain box or a level does not fit the grid.
 template <int Dim>
 CartesianMesh<Dim> build_cut_cell_mesh(const Case& c, const Surface<Dim>& surface,
-                                       const MeshOptions& options, MeshSummary& summary,
-                                       Surface<Dim>* united = nullptr);
+                                       const MeshOptions& options, MeshSummary& summary);
 
 /// Logs the summary (spdlog info): leaves per level, cut and split cells, control volumes
 /// per multigrid level, volume balance, time, memory per cell.

@@ -2,9 +2,9 @@
 
 #include "common/casefile/case.hpp"
 #include "common/io/vtk_output.hpp"
+#include "common/mesh/grid.hpp"
 #include "mesher/build_mesh.hpp"
 #include "mesher/case_geometry.hpp"
-#include "mesher/octree/grid.hpp"
 
 #include <spdlog/spdlog.h>
 
@@ -12,10 +12,11 @@ namespace cartwheel {
 
 namespace {
 
-template <int Dim> void write_cells_vtu(const std::filesystem::path& path,
-                                        const CartesianMesh<Dim>& mesh, const Grid<Dim>& grid) {
+template <int Dim>
+void write_cells_vtu(const std::filesystem::path& path, const CartesianMesh<Dim>& mesh) {
     const std::size_t n = mesh.cell_count();
-    std::vector<Coords<Dim>> lo(n), hi(n);
+    std::vector<Coords<Dim>> lo, hi;
+    cell_boxes<Dim>(mesh, lo, hi);
     std::vector<CellField> fields = {
         {"cut", {}}, {"volume_fraction", {}}, {"level", {}}, {"region", {}}, {"component", {}}};
     for (CellField& f : fields) f.values.resize(n);
@@ -24,13 +25,10 @@ template <int Dim> void write_cells_vtu(const std::filesystem::path& path,
         if (component[static_cast<std::size_t>(mesh.wall_cell[w])] < 0)
             component[static_cast<std::size_t>(mesh.wall_cell[w])] = mesh.wall_component[w];
     for (std::size_t i = 0; i < n; ++i) {
-        const Box<Dim> box = grid.cell_box(grid.keys().decode(mesh.morton[i], mesh.level[i]));
-        for (int a = 0; a < Dim; ++a) {
-            lo[i][static_cast<std::size_t>(a)] = box.lo[a];
-            hi[i][static_cast<std::size_t>(a)] = box.hi[a];
-        }
+        double box_volume = 1.0;
+        for (std::size_t a = 0; a < Dim; ++a) box_volume *= hi[i][a] - lo[i][a];
         fields[0].values[i] = (mesh.flags[i] & cell_cut) ? 1.0 : 0.0;
-        fields[1].values[i] = mesh.volume[i] / (box.hi - box.lo).prod();
+        fields[1].values[i] = mesh.volume[i] / box_volume;
         fields[2].values[i] = mesh.level[i];
         fields[3].values[i] = mesh.region[i];
         fields[4].values[i] = component[i];
@@ -42,9 +40,8 @@ template <int Dim> void mesh_at_step(const Case& c, const MeshRequest& request) 
     const CaseSurface<Dim> placed = assemble_case_surface<Dim>(c, request.step);
     log_surface_summary(placed);
     MeshSummary summary;
-    Surface<Dim> wet;
-    CartesianMesh<Dim> mesh = build_cut_cell_mesh(
-        c, placed.surface, MeshOptions{request.multigrid_levels}, summary, &wet);
+    CartesianMesh<Dim> mesh =
+        build_cut_cell_mesh(c, placed.surface, MeshOptions{request.multigrid_levels}, summary);
     mesh.step = request.step;
     mesh.time_s = placed.time_s;
     write_mesh(request.output, mesh);
@@ -52,10 +49,10 @@ template <int Dim> void mesh_at_step(const Case& c, const MeshRequest& request) 
     spdlog::info("wrote {} ({} control volumes, {} faces, {} wall pieces)", request.output.string(),
                  mesh.cell_count(), mesh.face_count(), mesh.wall_count());
     if (request.vtk) {
-        write_cells_vtu(*request.vtk, mesh, Grid<Dim>(c.domain));
+        write_cells_vtu(*request.vtk, mesh);
         std::filesystem::path surface = *request.vtk;
         surface.replace_filename(request.vtk->stem().string() + "_surface.vtp");
-        write_surface_vtp(surface, wet);
+        write_surface_vtp(surface, mesh.wetted_surface);
         spdlog::info("wrote {} and {}", request.vtk->string(), surface.string());
     }
 }

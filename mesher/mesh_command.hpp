@@ -15,7 +15,7 @@ struct MeshRequest {
     std::int64_t step = 0;
     std::filesystem::path output;
     std::optional<std::filesystem::path> vtk; ///< cells; the surface goes to <stem>_surface.vtp
-    int multigrid_levels = 4;
+    int multigrid_levels = 6;
 };
 
 void run_mesh(const MeshRequest& request);

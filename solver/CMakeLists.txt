@@ -20,5 +20,7 @@ cartwheel_stage(NAME solver
     loads/loads.cpp
     output/csv_table.cpp
     output/restart.cpp
+    output/vtk_series.cpp
+    output/vtk_solution.cpp
     settings.cpp
     steady/steady_solver.cpp)

@@ -28,6 +28,11 @@ int main(int argc, char** argv) {
     app.add_option("--cycles", cycles,
                    "Cycle cap of a steady run (default: the case's time.cycles)")
         ->check(CLI::NonNegativeNumber);
+    int multigrid_levels = -1;
+    app.add_option("--multigrid-levels", multigrid_levels,
+                   "Multigrid levels to use, the fine one included (1: single grid; default: the "
+                   "case's solver.multigrid_levels)")
+        ->check(CLI::PositiveNumber);
     add_common_options(app, common);
     return run_program("solver", app, argc, argv, common, [&]() -> int {
         const SolverInputs inputs = validate_solver_inputs(case_file, mesh_file);
@@ -41,6 +46,7 @@ int main(int argc, char** argv) {
             output_dir.empty() ? inputs.c.output.folder : std::filesystem::path(output_dir);
         if (!restart_file.empty()) options.restart_from = restart_file;
         options.max_cycles = cycles;
+        options.multigrid_levels = multigrid_levels;
         options.mesh_id = inputs.mesh_id;
         const SteadyReport report = inputs.mesh3
                                         ? solve_steady<3>(inputs.c, *inputs.mesh3, options)

@@ -206,7 +206,7 @@ struct SolverSettings {
     std::vector<double> rk_coefficients{0.0695, 0.1602, 0.2898, 0.5060, 1.0}; ///< stage alphas
     int multigrid_levels = 0;       ///< levels used, the fine one included; 0: all in the mesh
     std::string cycle = "W";        ///< "V" or "W"
-    int pre_smoothing = 1;          ///< RK steps before restriction, per level
+    int pre_smoothing = 2;          ///< RK steps before restriction, per level
     int post_smoothing = 0;         ///< RK steps after prolongation, per level
     int coarsest_smoothing = 2;     ///< RK steps on the coarsest level
     bool full_multigrid = false;    ///< start by converging on the coarse levels first

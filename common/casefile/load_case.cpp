@@ -12,8 +12,9 @@ using namespace casefile_detail;
 
 namespace {
 
-constexpr std::array<std::string_view, 9> sections = {
-    "case", "geometry", "domain", "refine", "freestream", "reference", "motion", "time", "output"};
+constexpr std::array<std::string_view, 10> sections = {
+    "case",      "geometry", "domain", "refine", "freestream",
+    "reference", "motion",   "time",   "solver", "output"};
 
 TomlTable section(TomlTable& root, std::string_view name) {
     if (!root.has(name)) root.fail("", fmt::format("missing section [{}]", name));

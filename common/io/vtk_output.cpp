@@ -122,12 +122,14 @@ template <int Dim> void write_box_cells_vtu(const std::filesystem::path& path,
     }
     grid->SetPoints(points);
     for (const CellField& field : fields) {
-        if (field.values.size() != lo.size())
+        if (field.components < 1 ||
+            field.values.size() != lo.size() * static_cast<std::size_t>(field.components))
             throw std::invalid_argument("cell field " + field.name + " has the wrong size");
         vtkNew<vtkDoubleArray> array;
         array->SetName(field.name.c_str());
+        array->SetNumberOfComponents(field.components);
         array->SetNumberOfTuples(static_cast<vtkIdType>(lo.size()));
-        for (std::size_t i = 0; i < lo.size(); ++i)
+        for (std::size_t i = 0; i < field.values.size(); ++i)
             array->SetValue(static_cast<vtkIdType>(i), field.values[i]);
         grid->GetCellData()->AddArray(array);
     }

@@ -27,10 +27,12 @@ template <int Dim> void write_surface_vtp(const std::filesystem::path& path,
                                           const Surface<Dim>& surface,
                                           const std::vector<FacetField>& fields = {});
 
-/// A per-cell data array for write_box_cells_vtu.
+/// A per-cell data array for write_box_cells_vtu: `components` values per cell, cell-major
+/// (a vector field has 3 components, z = 0 in 2D, so ParaView treats it as a vector).
 struct CellField {
     std::string name;
-    std::vector<double> values; ///< one per cell
+    std::vector<double> values; ///< components per cell, cell-major
+    int components = 1;
 };
 
 /// Writes axis-aligned boxes as a .vtu of voxels (3D) or pixels (2D, z = 0) with cell arrays

@@ -53,6 +53,19 @@ template <int Dim> std::string check_mesh(const CartesianMesh<Dim>& m) {
             m.wall_component[i] < 0 ||
             static_cast<std::size_t>(m.wall_component[i]) >= m.components.size())
             return fmt::format("wall piece {} has an invalid cell or component", i);
+    const Surface<Dim>& s = m.wetted_surface;
+    if (s.facet_component.size() != s.facets.size())
+        return fmt::format("wetted surface: {} facets but {} facet components", s.facets.size(),
+                           s.facet_component.size());
+    for (std::size_t i = 0; i < s.facets.size(); ++i) {
+        for (std::int32_t v : s.facets[i])
+            if (v < 0 || static_cast<std::size_t>(v) >= s.vertices.size())
+                return fmt::format("wetted surface facet {} names vertex {} of {}", i, v,
+                                   s.vertices.size());
+        if (s.facet_component[i] < 0 ||
+            static_cast<std::size_t>(s.facet_component[i]) >= m.components.size())
+            return fmt::format("wetted surface facet {} has an invalid component", i);
+    }
     if (m.coarse_volume.size() != m.parent.size()) return "multigrid arrays disagree";
     std::size_t fine = n;
     const std::vector<double>* fine_volume = &m.volume;
@@ -107,6 +120,15 @@ std::uint64_t write_mesh(const std::filesystem::path& path, const CartesianMesh<
     const std::string names = component_names_text(m.components);
     w.add_array("component.tag", tags);
     w.add_bytes("component.names", std::as_bytes(std::span(names.data(), names.size())));
+    // The wetted surface (its components are the mesh's). Vertices as plain arrays: the
+    // container stores trivially copyable elements only.
+    std::vector<Coords<Dim>> surface_vertices(m.wetted_surface.vertices.size());
+    for (std::size_t i = 0; i < surface_vertices.size(); ++i)
+        for (int a = 0; a < Dim; ++a)
+            surface_vertices[i][static_cast<std::size_t>(a)] = m.wetted_surface.vertices[i][a];
+    w.add_array("surface.vertices", surface_vertices);
+    w.add_array("surface.facets", m.wetted_surface.facets);
+    w.add_array("surface.component", m.wetted_surface.facet_component);
     for (std::size_t k = 0; k < m.parent.size(); ++k) {
         w.add_array(fmt::format("mg.{}.parent", k + 1), m.parent[k]);
         w.add_array(fmt::format("mg.{}.volume", k + 1), m.coarse_volume[k]);
@@ -157,6 +179,21 @@ template <int Dim> CartesianMesh<Dim> read_mesh(const std::filesystem::path& pat
         m.components.push_back({tag, names.substr(start, end - start)});
         start = end + 1;
     }
+    // Optional: meshes written before the surface was stored read with an empty one.
+    const bool has_surface = r.has("surface.vertices");
+    if (has_surface != r.has("surface.facets") || has_surface != r.has("surface.component"))
+        throw InputError(fmt::format("{}: incomplete wetted-surface sections", path.string()));
+    if (has_surface) {
+        Surface<Dim>& s = m.wetted_surface;
+        for (const Coords<Dim>& x : r.array<Coords<Dim>>("surface.vertices")) {
+            Vec<Dim> v;
+            for (int a = 0; a < Dim; ++a) v[a] = x[static_cast<std::size_t>(a)];
+            s.vertices.push_back(v);
+        }
+        s.facets = r.array<typename Surface<Dim>::Facet>("surface.facets");
+        s.facet_component = r.array<std::int32_t>("surface.component");
+    }
+    m.wetted_surface.components = m.components;
     for (std::size_t k = 1; r.has(fmt::format("mg.{}.parent", k)); ++k) {
         m.parent.push_back(r.array<std::int32_t>(fmt::format("mg.{}.parent", k)));
         m.coarse_volume.push_back(r.array<double>(fmt::format("mg.{}.volume", k)));

@@ -18,6 +18,10 @@
 ///   and its wall area vectors sum to zero.
 /// - Multigrid: coarse level k+1 agglomerates level k; `parent[k][i]` is the level-(k+1) cell of
 ///   level-k cell i (level 0 is the fine mesh). Coarse volumes are the sums of their children's.
+/// - The wetted surface is the union of the components the mesher cut the cells with (common/
+///   geometry/surface.hpp conventions: oriented into the fluid). Its `components` are the
+///   mesh's `components` (facet_component indexes both). Meshes written before it was stored
+///   read with an empty surface.
 /// - Lengths in geometry units; 2D meshes use Dim = 2 throughout.
 
 #include "common/geometry/surface.hpp"
@@ -45,7 +49,7 @@ template <int Dim> struct CartesianMesh {
     std::array<std::int32_t, Dim> root_cells{};
 
     // Control volumes.
-    std::vector<std::uint64_t> morton; ///< Morton code of the leaf (octree/cell_key.hpp)
+    std::vector<std::uint64_t> morton; ///< Morton code of the leaf (mesh/cell_key.hpp)
     std::vector<std::uint8_t> level;   ///< refinement level of the leaf
     std::vector<std::uint8_t> region;  ///< fluid region within the leaf (0 unless split)
     std::vector<std::uint8_t> flags;   ///< CellFlags
@@ -64,6 +68,10 @@ template <int Dim> struct CartesianMesh {
     std::vector<Coords<Dim>> wall_area;       ///< area vector, out of the fluid
     std::vector<Coords<Dim>> wall_centroid;
     std::vector<Component> components;
+
+    /// The wetted surface (triangles in 3D, segments in 2D) the cells were cut by; empty if
+    /// the file predates it.
+    Surface<Dim> wetted_surface;
 
     // Multigrid levels above the fine one.
     std::vector<std::vector<std::int32_t>> parent;
@@ -89,7 +97,8 @@ std::uint64_t write_mesh(const std::filesystem::path& path, const CartesianMesh<
 template <int Dim> CartesianMesh<Dim> read_mesh(const std::filesystem::path& path);
 
 /// Structural checks: array sizes agree, indices in range, volumes and areas positive and
-/// finite, parents in range, coarse volumes the sums of their children's (to 1e-12 relative).
+/// finite, parents in range, coarse volumes the sums of their children's (to 1e-12 relative),
+/// wetted-surface facets naming existing vertices and mesh components.
 /// Returns "" if consistent, else the first problem in one line.
 template <int Dim> std::string check_mesh(const CartesianMesh<Dim>& mesh);
 

@@ -1,10 +1,9 @@
-# mesher/octree: cell keys and Morton codes, the grid, the linear octree, refinement about
-# the surface and regions, buffer layers, 2:1 balance (docs/mesher.md, step 3).
+# mesher/octree: the linear octree, refinement about the surface and regions, buffer layers,
+# 2:1 balance (docs/mesher.md, step 3). Cell keys, Morton codes and the grid geometry are in
+# common/mesh (cell_key.hpp, grid.hpp): every stage locates cells with them.
 cartwheel_module(NAME mesher_octree
   SOURCES
     balance.cpp
-    cell_key.cpp
-    grid.cpp
     linear_octree.cpp
     overlap.cpp
     refine.cpp

@@ -1,8 +1,8 @@
 #pragma once
 /// \file
-/// A linear octree (quadtree in 2D): the leaves only, sorted by Morton code (cell_key.hpp), no
-/// pointers. The storage order is the space-filling-curve order, the unit of TBB (and later
-/// MPI) partitioning.
+/// A linear octree (quadtree in 2D): the leaves only, sorted by Morton code
+/// (common/mesh/cell_key.hpp), no pointers. The storage order is the space-filling-curve order, the
+/// unit of TBB (and later MPI) partitioning.
 ///
 /// Storage: one 64-bit code and one 8-bit level per leaf (9 bytes per leaf, plus the vectors'
 /// spare capacity). Keys are decoded on demand. Leaves are disjoint, so their codes are
@@ -11,8 +11,8 @@
 /// A *complete* octree's leaves cover every root cell; the mesher's octrees are complete.
 /// Lookups below are exact for any set of disjoint leaves and say so when nothing is found.
 
-#include "mesher/octree/cell_key.hpp"
-#include "mesher/octree/grid.hpp"
+#include "common/mesh/cell_key.hpp"
+#include "common/mesh/grid.hpp"
 
 #include <cstdint>
 #include <limits>

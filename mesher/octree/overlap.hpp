@@ -7,7 +7,7 @@
 /// contributing nothing, so conservative lists cost time, never correctness.
 
 #include "common/casefile/case.hpp"
-#include "mesher/octree/grid.hpp"
+#include "common/mesh/grid.hpp"
 
 #include <array>
 

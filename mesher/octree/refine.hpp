@@ -28,7 +28,7 @@
 
 #include "common/casefile/case.hpp"
 #include "common/geometry/surface.hpp"
-#include "mesher/octree/grid.hpp"
+#include "common/mesh/grid.hpp"
 #include "mesher/octree/linear_octree.hpp"
 
 #include <cstdint>

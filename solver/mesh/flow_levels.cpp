@@ -173,6 +173,11 @@ std::vector<FlowLevel<Dim>> make_flow_levels(const CartesianMesh<Dim>& mesh, int
     levels.reserve(static_cast<std::size_t>(count));
     levels.push_back(fine_level(mesh));
     for (int k = 1; k < count; ++k) {
+        // A level that barely coarsens (agglomeration stalls where siblings are already merged
+        // or cut apart) costs a W-cycle more than it gives: stop there.
+        const std::size_t coarse_cells = mesh.coarse_volume[static_cast<std::size_t>(k - 1)].size();
+        if (static_cast<double>(coarse_cells) > max_coarsening_ratio * levels.back().cell_count())
+            break;
         const auto& parent = mesh.parent[static_cast<std::size_t>(k - 1)];
         levels.back().parent = parent;
         levels.push_back(coarse_level(levels.back(), parent,

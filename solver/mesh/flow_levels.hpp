@@ -14,7 +14,11 @@
 
 namespace cartwheel {
 
-/// Builds up to `max_levels` levels (0: every level the mesh stores; at least the fine one).
+/// Coarse levels with more than this fraction of the cells of the level below are not used.
+inline constexpr double max_coarsening_ratio = 0.7;
+
+/// Builds up to `max_levels` levels (0: every level the mesh stores; at least the fine one),
+/// stopping before a level that keeps more than max_coarsening_ratio of the cells below it.
 template <int Dim>
 std::vector<FlowLevel<Dim>> make_flow_levels(const CartesianMesh<Dim>& mesh, int max_levels = 0);
 

@@ -27,7 +27,7 @@ struct MultigridSettings {
     std::vector<double> rk_coefficients{0.0695, 0.1602, 0.2898, 0.5060, 1.0};
     double cfl = 2.0;
     bool w_cycle = true;
-    int pre_smoothing = 1;
+    int pre_smoothing = 2;
     int post_smoothing = 0;
     int coarsest_smoothing = 2;
 };

@@ -7,10 +7,14 @@
 #include "solver/multigrid/multigrid.hpp"
 #include "solver/output/csv_table.hpp"
 #include "solver/output/restart.hpp"
+#include "solver/output/vtk_series.hpp"
 #include "solver/settings.hpp"
+
+#include "common/log/log.hpp"
 
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
+#include <tbb/task_arena.h>
 
 #include <array>
 #include <chrono>
@@ -69,7 +73,8 @@ template <int Dim> SteadyReport solve_steady(const Case& c, const CartesianMesh<
         return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     };
     const Gas gas{c.freestream.gamma};
-    const std::vector<FlowLevel<Dim>> levels = make_flow_levels(mesh, c.solver.multigrid_levels);
+    const std::vector<FlowLevel<Dim>> levels = make_flow_levels(
+        mesh, options.multigrid_levels >= 0 ? options.multigrid_levels : c.solver.multigrid_levels);
     const BoundaryData<Dim> boundary = boundary_data_of<Dim>(c, gas);
     Multigrid<Dim> mg(levels, gas, spatial_scheme_of(c.solver), boundary,
                       multigrid_settings_of(c.solver));
@@ -120,6 +125,9 @@ template <int Dim> SteadyReport solve_steady(const Case& c, const CartesianMesh<
         }
     }
 
+    SolutionSnapshots<Dim> snapshots(c.output, options.output_folder, mesh, levels[0], gas,
+                                     boundary.freestream, options.restart_from ? cycle : 0);
+
     auto save_restart = [&](const std::vector<Conserved<Dim>>& state, std::int64_t at_cycle) {
         if (!writing) return;
         RestartData<Dim> data;
@@ -147,6 +155,7 @@ template <int Dim> SteadyReport solve_steady(const Case& c, const CartesianMesh<
     std::vector<Conserved<Dim>> last_good = mg.solution();
     Progress progress("steady cycles",
                       static_cast<std::uint64_t>(std::max(cap - cycle, std::int64_t{0})));
+    const auto cycling = std::chrono::steady_clock::now();
     while (cycle < cap) {
         if (c.output.restart_every > 0 && cycle > 0 && cycle % c.output.restart_every == 0)
             save_restart(mg.solution(), cycle);
@@ -189,6 +198,11 @@ template <int Dim> SteadyReport solve_steady(const Case& c, const CartesianMesh<
             }
         forces.add_row(frow);
         report.reconstruction_fallbacks += mg.discretization(0).positivity_fallbacks();
+        if (snapshots.due(cycle)) {
+            // At the state after the cycle (the next cycle recomputes everything it uses).
+            mg.evaluate_residual(0);
+            snapshots.write(cycle, false, mg.discretization(0), mg.solution(), mg.residual(0));
+        }
         progress.advance();
 
         // A residual that is exactly zero (no flux imbalance anywhere) has converged.
@@ -209,6 +223,8 @@ template <int Dim> SteadyReport solve_steady(const Case& c, const CartesianMesh<
         }
     }
     report.cycles = static_cast<int>(cycle);
+    report.cycle_seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - cycling).count();
 
     // Loads of the final state (the residual evaluation also refreshes the wall fluxes).
     mg.evaluate_residual(0);
@@ -222,11 +238,21 @@ template <int Dim> SteadyReport solve_steady(const Case& c, const CartesianMesh<
         history.flush();
         forces.flush();
         save_restart(mg.solution(), cycle);
+        snapshots.write(cycle, true, mg.discretization(0), mg.solution(), mg.residual(0));
     }
     report.seconds = seconds();
+    const int cycles_run = static_cast<int>(report.density_residual.size());
     spdlog::info("steady: {} cycles, residual down {:.2f} orders ({}), {:.2f} s", report.cycles,
                  report.orders, report.converged ? "converged" : "cycle cap reached",
                  report.seconds);
+    if (cycles_run > 0)
+        spdlog::info("cost: {:.4f} s per cycle, {:.3f} us x cores per cell per cycle ({} threads), "
+                     "peak memory {} bytes per cell",
+                     report.cycle_seconds / cycles_run,
+                     1e6 * report.cycle_seconds * tbb::this_task_arena::max_concurrency() /
+                         (cycles_run * static_cast<double>(levels[0].cell_count())),
+                     tbb::this_task_arena::max_concurrency(),
+                     peak_memory_bytes() / std::max<std::size_t>(levels[0].cell_count(), 1));
     if (final_state) *final_state = mg.solution();
     return report;
 }

@@ -5,8 +5,10 @@
 /// time.residual_drop orders of magnitude or time.cycles cycles are done. Per cycle it
 /// records the L2 residual of each equation and the loads (history.csv, forces.csv); at the
 /// end it writes the restart file (and, on request, restarts every output.restart_every
-/// cycles). A NaN or Inf stops the run with NumericalFailure naming the cell and the cycle,
-/// after the last good state was written as the restart file.
+/// cycles) and the VTK snapshot (solution.vtu, surface.vtp; numbered ones every
+/// output.vtk_every cycles, gathered in solution.pvd and surface.pvd: output/vtk_series.hpp). A NaN
+/// or Inf stops the run with NumericalFailure naming the cell and the cycle, after the last good
+/// state was written as the restart file.
 
 #include "common/casefile/case.hpp"
 #include "common/mesh/cartesian_mesh.hpp"
@@ -21,11 +23,13 @@
 namespace cartwheel {
 
 struct SteadyOptions {
-    /// Where forces.csv, history.csv and restart.cwr go; empty: write nothing (tests).
+    /// Where forces.csv, history.csv, restart.cwr and the VTK files go; empty: write nothing
+    /// (tests).
     std::filesystem::path output_folder;
     std::optional<std::filesystem::path> restart_from;
     std::uint64_t mesh_id = 0; ///< content id of the mesh file (binds restarts to it)
     int max_cycles = -1;       ///< overrides time.cycles when >= 0
+    int multigrid_levels = -1; ///< overrides solver.multigrid_levels when >= 0
 };
 
 struct SteadyReport {
@@ -36,7 +40,8 @@ struct SteadyReport {
     std::vector<double> coefficients;                        ///< total, final state
     std::vector<std::vector<double>> component_coefficients; ///< per mesh component
     std::vector<double> density_residual;                    ///< per cycle (this run)
-    double seconds = 0.0;
+    double seconds = 0.0;                                    ///< the whole solve, set-up included
+    double cycle_seconds = 0.0;                              ///< in the multigrid cycles only
     std::size_t positivity_guards = 0;        ///< smoother updates refused (rho or p <= 0)
     std::size_t reconstruction_fallbacks = 0; ///< faces reconstructed at first order for positivity
     std::size_t rejected_corrections = 0;     ///< coarse-grid corrections refused

@@ -1,5 +1,8 @@
 #include "common/mesh/cartesian_mesh.hpp"
 
+#include "common/io/container.hpp"
+#include "common/mesh/grid.hpp"
+
 #include "tests/support/input_error.hpp"
 #include "tests/support/test_paths.hpp"
 
@@ -37,6 +40,11 @@ CartesianMesh<2> two_cells() {
     m.wall_area = {{{1.0, 1.0}}};
     m.wall_centroid = {{{1.5, 0.5}}};
     m.components = {{1, "wedge"}};
+    // The wetted surface: the wall segment, oriented into the fluid (normal (-1, -1) / sqrt 2).
+    m.wetted_surface.vertices = {Vec2(1.0, 1.0), Vec2(2.0, 0.0)};
+    m.wetted_surface.facets = {{0, 1}};
+    m.wetted_surface.facet_component = {0};
+    m.wetted_surface.components = m.components;
     m.parent = {{0, 0}};
     m.coarse_volume = {{1.5}};
     m.case_name = "two-cells";
@@ -63,6 +71,53 @@ TEST(CartesianMesh, RoundTrip) {
     EXPECT_EQ(back.step, 3);
     EXPECT_EQ(back.time_s, 0.25);
     EXPECT_EQ(back.root_cells, m.root_cells);
+    EXPECT_EQ(back.wetted_surface.vertices, m.wetted_surface.vertices);
+    EXPECT_EQ(back.wetted_surface.facets, m.wetted_surface.facets);
+    EXPECT_EQ(back.wetted_surface.facet_component, m.wetted_surface.facet_component);
+    ASSERT_EQ(back.wetted_surface.components.size(), 1u);
+    EXPECT_EQ(back.wetted_surface.components[0].name, "wedge");
+}
+
+TEST(CartesianMesh, FilesWithoutTheSurfaceSectionsStillRead) {
+    // A mesh as written before the wetted surface was stored: every other section.
+    const CartesianMesh<2> m = two_cells();
+    const auto path = test::scratch_dir("mesh_old") / "m.cwm";
+    ContainerWriter w(ContainerKind::mesh, 2);
+    w.set_metadata("case", m.case_name);
+    w.set_metadata("step", "3");
+    w.set_metadata("time_s", "0.25");
+    const std::array<Coords<2>, 2> box{m.lo, m.hi};
+    w.add_array("grid.box", std::span<const Coords<2>>(box));
+    w.add_array("grid.root_cells", std::span<const std::int32_t>(m.root_cells));
+    w.add_array("cell.morton", m.morton);
+    w.add_array("cell.level", m.level);
+    w.add_array("cell.region", m.region);
+    w.add_array("cell.flags", m.flags);
+    w.add_array("cell.volume", m.volume);
+    w.add_array("cell.centroid", m.centroid);
+    w.add_array("face.cells", m.face_cells);
+    w.add_array("face.axis", m.face_axis);
+    w.add_array("face.area", m.face_area);
+    w.add_array("face.centroid", m.face_centroid);
+    w.add_array("wall.cell", m.wall_cell);
+    w.add_array("wall.component", m.wall_component);
+    w.add_array("wall.area", m.wall_area);
+    w.add_array("wall.centroid", m.wall_centroid);
+    const std::vector<std::int32_t> tags{1};
+    const std::string names = "wedge\n";
+    w.add_array("component.tag", tags);
+    w.add_bytes("component.names", std::as_bytes(std::span(names.data(), names.size())));
+    w.add_array("mg.1.parent", m.parent[0]);
+    w.add_array("mg.1.volume", m.coarse_volume[0]);
+    w.write(path);
+
+    const CartesianMesh<2> back = read_mesh<2>(path);
+    EXPECT_EQ(back.volume, m.volume);
+    EXPECT_EQ(back.wall_area, m.wall_area);
+    EXPECT_EQ(back.parent, m.parent);
+    EXPECT_EQ(back.wetted_surface.facet_count(), 0u);
+    EXPECT_EQ(back.wetted_surface.vertex_count(), 0u);
+    EXPECT_EQ(back.wetted_surface.components.size(), 1u); // the mesh's components
 }
 
 TEST(CartesianMesh, ChecksCatchInconsistencies) {
@@ -75,6 +130,12 @@ TEST(CartesianMesh, ChecksCatchInconsistencies) {
     m = two_cells();
     m.coarse_volume[0][0] = 1.4;
     EXPECT_THAT(check_mesh(m), HasSubstr("not the sum of its children"));
+    m = two_cells();
+    m.wetted_surface.facets[0][1] = 2;
+    EXPECT_THAT(check_mesh(m), HasSubstr("wetted surface facet 0 names vertex 2"));
+    m = two_cells();
+    m.wetted_surface.facet_component[0] = 1;
+    EXPECT_THAT(check_mesh(m), HasSubstr("wetted surface facet 0 has an invalid component"));
     m = two_cells();
     m.wall_component[0] = 3;
     EXPECT_THAT(check_mesh(m), HasSubstr("wall piece 0"));
@@ -93,4 +154,38 @@ TEST(CartesianMesh, ReaderRefusesWrongDimensionAndCorruption) {
     }
     EXPECT_THAT(test::input_error_of([&] { (void)read_mesh<2>(dir / "m.cwm"); }),
                 HasSubstr("checksum mismatch"));
+}
+
+TEST(CartesianMesh, PointsFindTheirControlVolumes) {
+    CartesianMesh<2> m = two_cells();
+    // Four root cells along x, the last two removed (solid): codes 0 and 1 stay.
+    m.hi = {4.0, 1.0};
+    m.root_cells = {4, 1};
+    const Grid<2> grid = grid_of(m);
+    m.morton = {grid.keys().code({{0, 0}, 0}), grid.keys().code({{1, 0}, 0})};
+    using Range = std::pair<std::size_t, std::size_t>;
+    EXPECT_EQ(cells_at(grid, m, Vec2(0.5, 0.5)), Range(0, 1));
+    EXPECT_EQ(cells_at(grid, m, Vec2(1.5, 0.2)), Range(1, 2));
+    EXPECT_EQ(cells_at(grid, m, Vec2(1.0, 0.5)), Range(1, 2)); // half-open: the upper side
+    EXPECT_EQ(cells_at(grid, m, Vec2(0.0, 0.0)), Range(0, 1));
+    EXPECT_EQ(cells_at(grid, m, Vec2(2.5, 0.5)), Range(0, 0));  // a removed leaf
+    EXPECT_EQ(cells_at(grid, m, Vec2(-0.1, 0.5)), Range(0, 0)); // outside the box
+
+    // Two regions of one split leaf, after a refined leaf: a region range.
+    CartesianMesh<2> split;
+    split.lo = {0.0, 0.0};
+    split.hi = {1.0, 1.0};
+    split.root_cells = {1, 1};
+    const KeySpace<2>& keys = grid_of(split).keys();
+    for (int child = 0; child < 4; ++child) {
+        const CellKey<2> key = CellKey<2>{}.child(child);
+        const int regions = child == 3 ? 2 : 1;
+        for (int r = 0; r < regions; ++r) {
+            split.morton.push_back(keys.code(key));
+            split.level.push_back(1);
+        }
+    }
+    EXPECT_EQ(cells_at(grid_of(split), split, Vec2(0.75, 0.75)), Range(3, 5));
+    EXPECT_EQ(cells_at(grid_of(split), split, Vec2(0.75, 0.25)), Range(1, 2));
+    EXPECT_EQ(cells_at(grid_of(split), split, Vec2(1.0, 1.0)), Range(3, 5)); // the hi corner
 }

@@ -6,3 +6,11 @@ cartwheel_add_test(NAME test_reconstruction SOURCES test_reconstruction.cpp LABE
 # the steady solver against exact solutions (meshes built in memory by the mesher library)
 cartwheel_add_test(NAME test_steady SOURCES test_steady.cpp LABELS verification
                    LIBRARIES cartwheel::solver cartwheel::mesher TIMEOUT 900)
+cartwheel_add_test(NAME test_steady_cone SOURCES test_steady_cone.cpp LABELS verification
+                   LIBRARIES cartwheel::solver cartwheel::mesher TIMEOUT 900)
+cartwheel_add_test(NAME test_naca0012 SOURCES test_naca0012.cpp LABELS validation
+                   LIBRARIES cartwheel::solver cartwheel::mesher TIMEOUT 1200)
+# the solver's VTK output (solver/output/vtk_solution, vtk_series), read back with VTK's readers
+cartwheel_add_test(NAME test_vtk_solution SOURCES test_vtk_solution.cpp LABELS unit LIBRARIES cartwheel::solver cartwheel::mesher ${VTK_LIBRARIES})
+cartwheel_add_test(NAME test_multigrid SOURCES test_multigrid.cpp LABELS verification
+                   LIBRARIES cartwheel::solver cartwheel::mesher TIMEOUT 900)

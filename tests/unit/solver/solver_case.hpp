@@ -18,7 +18,7 @@ inline Case solver_case(const std::string& name, const std::string& text) {
 }
 
 /// The case's step-0 mesh, built in memory.
-template <int Dim> CartesianMesh<Dim> mesh_of(const Case& c, int multigrid_levels = 4) {
+template <int Dim> CartesianMesh<Dim> mesh_of(const Case& c, int multigrid_levels = 6) {
     const CaseSurface<Dim> surface = assemble_case_surface<Dim>(c, 0);
     MeshOptions options;
     options.multigrid_levels = multigrid_levels;

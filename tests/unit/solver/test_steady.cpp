@@ -1,13 +1,20 @@
 // Verification of the steady solver against exact solutions: uniform flow preserved on meshes
 // with refinement jumps; the oblique shock of a 2D wedge; (more in test_steady_3d.cpp).
+#include "common/cli/program.hpp"
 #include "solver/mesh/flow_levels.hpp"
 #include "solver/steady/steady_solver.hpp"
+#include "tests/support/fpe.hpp"
 #include "tests/support/validation_table.hpp"
 #include "tests/unit/solver/solver_case.hpp"
 
+#include <tbb/task_arena.h>
+
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
+#include <iterator>
 #include <numbers>
 #include <set>
 
@@ -203,6 +210,131 @@ template <int Dim> void expect_uniform_flow_preserved() {
 
 TEST(SteadySolver, UniformFlowStaysUniform2D) { expect_uniform_flow_preserved<2>(); }
 TEST(SteadySolver, UniformFlowStaysUniform3D) { expect_uniform_flow_preserved<3>(); }
+
+} // namespace
+} // namespace cartwheel
+
+namespace cartwheel {
+namespace {
+
+/// A subsonic cylinder (radius 0.5) in a 32-wide square, wall cells of 32 / 2^level; smooth
+/// flow, so no limiter unless `extra` gives another [solver] section.
+Case cylinder_case(int level, const std::string& extra = "") {
+    const std::string name = "cylinder-l" + std::to_string(level);
+    return solver_case("solver_" + name, "[case]\nname = \"" + name +
+                                             "\"\ndimension = 2\n[geometry]\nmax_level = " +
+                                             std::to_string(level) + R"(
+[[geometry.part]]
+shape = "circle"
+radius = 0.5
+segments = 1024
+[domain]
+lo = [-16.0, -16.0]
+hi = [16.0, 16.0]
+root_cells = [1, 1]
+base_level = 4
+[[refine]]
+kind = "box"
+lo = [-1.0, -1.0]
+hi = [1.0, 1.0]
+level = )" + std::to_string(level - 1) + R"(
+[freestream]
+mach = 0.3
+[reference]
+length = 1.0
+area = 1.0
+moment_centre = [0.0, 0.0]
+[time]
+cycles = 1500
+residual_drop = 8.0
+)" + (extra.empty() ? std::string("[solver]\nlimiter = \"none\"\n") : extra));
+}
+
+TEST(SteadySolver, SubsonicCylinderEntropyErrorConverges) {
+    std::vector<double> error, size;
+    for (int level : {8, 9, 10}) {
+        const Case c = cylinder_case(level);
+        const CartesianMesh<2> mesh = mesh_of<2>(c);
+        std::vector<Conserved<2>> q;
+        const SteadyReport report = solve_steady<2>(c, mesh, SteadyOptions{}, &q);
+        EXPECT_GE(report.orders, 6.0) << "level " << level;
+        const Gas gas{1.4};
+        const double s_inf = 1.0 / 1.4;
+        double sum = 0.0, volume = 0.0;
+        for (std::size_t i = 0; i < q.size(); ++i) {
+            const double e = gas.entropy<2>(gas.primitive<2>(q[i])) / s_inf - 1.0;
+            sum += e * e * mesh.volume[i];
+            volume += mesh.volume[i];
+        }
+        error.push_back(std::sqrt(sum / volume));
+        size.push_back(32.0 / std::pow(2.0, level));
+        table().record(c.info.name, "L2 entropy error", 0.0, error.back(), 1e30);
+        table().record(c.info.name, "CD (inviscid: 0)", 0.0, report.coefficients[4], 1e30);
+    }
+    const double order_coarse = std::log(error[0] / error[1]) / std::log(size[0] / size[1]);
+    const double order_fine = std::log(error[1] / error[2]) / std::log(size[1] / size[2]);
+    table().record("cylinder M0.3", "entropy error order (coarse pair)", 2.0, order_coarse, 1e30);
+    EXPECT_TRUE(
+        table().record("cylinder M0.3", "entropy error order (fine pair)", 2.0, order_fine, 0.5))
+        << order_fine;
+}
+
+TEST(SteadySolver, ResumingFromARestartReproducesTheUninterruptedRun) {
+    const Case c = cylinder_case(7);
+    const CartesianMesh<2> mesh = mesh_of<2>(c);
+    const auto folder = test::scratch_dir("solver_restart");
+    SteadyOptions whole;
+    whole.output_folder = folder / "whole";
+    whole.max_cycles = 30;
+    std::vector<Conserved<2>> q_whole, q_resumed;
+    solve_steady<2>(c, mesh, whole, &q_whole);
+
+    SteadyOptions first = whole;
+    first.output_folder = folder / "split";
+    first.max_cycles = 12;
+    solve_steady<2>(c, mesh, first, nullptr);
+    SteadyOptions second = first;
+    second.restart_from = folder / "split" / "restart.cwr";
+    second.max_cycles = 30;
+    const SteadyReport resumed = solve_steady<2>(c, mesh, second, &q_resumed);
+    EXPECT_EQ(resumed.cycles, 30);
+    ASSERT_EQ(q_whole.size(), q_resumed.size());
+    for (std::size_t i = 0; i < q_whole.size(); ++i)
+        ASSERT_EQ(q_whole[i], q_resumed[i]) << "cell " << i;
+
+    // The loads of every cycle agree too (forces.csv: same rows).
+    auto read = [](const std::filesystem::path& p) {
+        std::ifstream in(p);
+        return std::string(std::istreambuf_iterator<char>(in), {});
+    };
+    EXPECT_EQ(read(folder / "whole" / "forces.csv"), read(folder / "split" / "forces.csv"));
+
+    // A restart on another mesh is refused.
+    SteadyOptions wrong = second;
+    wrong.mesh_id = 42;
+    EXPECT_THROW(solve_steady<2>(c, mesh, wrong, nullptr), InputError);
+}
+
+TEST(SteadySolver, DivergenceStopsNamingCellAndCycleAfterSavingTheLastGoodState) {
+    const test::FpeTrapsOff traps_off; // the run is meant to overflow
+    const Case c = cylinder_case(7, "[solver]\ncfl = 60.0\n");
+    const CartesianMesh<2> mesh = mesh_of<2>(c);
+    SteadyOptions options;
+    options.output_folder = test::scratch_dir("solver_diverge");
+    options.max_cycles = 200;
+    // On the calling thread only: the traps are per thread, and TBB's workers may have been
+    // started (with traps on) by an earlier test.
+    tbb::task_arena one_thread(1);
+    one_thread.execute([&] {
+        try {
+            solve_steady<2>(c, mesh, options, nullptr);
+            ADD_FAILURE() << "a CFL of 60 must diverge";
+        } catch (const NumericalFailure& e) {
+            EXPECT_THAT(std::string(e.what()), testing::HasSubstr("non-finite solution in cell"));
+            EXPECT_TRUE(std::filesystem::exists(options.output_folder / "restart.cwr"));
+        }
+    });
+}
 
 } // namespace
 } // namespace cartwheel

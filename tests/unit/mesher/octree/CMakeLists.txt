@@ -1,7 +1,6 @@
 # tests of mesher/octree
 cartwheel_add_test(NAME test_octree
   SOURCES
-    test_cell_key.cpp
     test_linear_octree.cpp
     test_overlap.cpp
     test_refine.cpp

@@ -2,8 +2,8 @@
 // Helpers of the octree tests: surfaces from shape recipes, brute-force geometry on integer
 // boxes, and CGAL's exact facet-box intersection as the reference for facet lists.
 #include "common/config/toml_table.hpp"
+#include "common/mesh/grid.hpp"
 #include "common/shapes/recipe.hpp"
-#include "mesher/octree/grid.hpp"
 #include "mesher/octree/linear_octree.hpp"
 #include "tests/support/fpe.hpp"
 

@@ -1,5 +1,5 @@
 // Cell keys and Morton codes (see cell_key.hpp for the conventions).
-#include "mesher/octree/cell_key.hpp"
+#include "common/mesh/cell_key.hpp"
 
 #include "common/core/error.hpp"
 

@@ -4,8 +4,9 @@
 /// key (cell boxes, cell sizes, the cell containing a point).
 ///
 /// Conventions (owned here):
-/// - Geometry units and the body frame of the case (common/core/vec.hpp). A 2D grid uses the
-///   x and y of the case's Vec3 corners and root cell counts (z is dropped).
+/// - Geometry units and the body frame of the case (common/core/vec.hpp). The mesher builds a
+///   2D grid from the x and y of the case's [domain] corners and root cells (z is dropped);
+///   every later stage from the mesh it reads (grid_of).
 /// - Grid lines: the line of integer coordinate i at level L along axis a lies at
 ///   lo[a] + (i * h0[a]) / 2^L, h0 = (hi - lo) / root_cells, except that the last line is
 ///   exactly hi[a]. Scaling by a power of two is exact, so a line has the same coordinate at
@@ -15,12 +16,14 @@
 ///   the last cell along an axis also owning hi) so every point of the root box lies in
 ///   exactly one cell of each level.
 
-#include "common/casefile/case.hpp"
 #include "common/core/vec.hpp"
-#include "mesher/octree/cell_key.hpp"
+#include "common/mesh/cartesian_mesh.hpp"
+#include "common/mesh/cell_key.hpp"
 
 #include <array>
 #include <optional>
+#include <utility>
+#include <vector>
 
 namespace cartwheel {
 
@@ -33,10 +36,8 @@ template <int Dim> struct Box {
 /// The root box and the key space of one domain. Cheap to copy; owns no cells.
 template <int Dim> class Grid {
   public:
-    /// From the case's [domain] (its first Dim axes). Throws InputError (naming the domain)
-    /// if the box is empty along an axis or the root cells do not fit a Morton key.
-    explicit Grid(const DomainSettings& domain);
-    /// From the box corners and root cell counts directly.
+    /// From the box corners and root cell counts. Throws InputError (naming the domain) if the
+    /// box is empty along an axis or the root cells do not fit a Morton key.
     Grid(const Vec<Dim>& lo, const Vec<Dim>& hi, const std::array<int, Dim>& root_cells);
 
     /// The integer key space (root cells, deepest level, Morton codes).
@@ -66,5 +67,21 @@ template <int Dim> class Grid {
     Vec<Dim> m_root_size;
     KeySpace<Dim> m_keys;
 };
+
+/// The grid a mesh was built on (its root box and root cells): the key geometry of its cells,
+/// `grid_of(mesh).cell_box(grid_of(mesh).keys().decode(mesh.morton[i], mesh.level[i]))`.
+template <int Dim> Grid<Dim> grid_of(const CartesianMesh<Dim>& mesh);
+
+/// The control volumes [first, last) of the leaf of `mesh` containing `point` (the half-open
+/// rule above; the regions of a split leaf are consecutive): an empty range if the point lies
+/// outside the root box or in a leaf the mesh removed (inside the body). A binary search
+/// over the Morton codes (the mesh's cell order); `grid` must be grid_of(mesh).
+template <int Dim> std::pair<std::size_t, std::size_t>
+cells_at(const Grid<Dim>& grid, const CartesianMesh<Dim>& mesh, const Vec<Dim>& point);
+
+/// The leaf boxes of every control volume of `mesh` (cell order; the regions of a split leaf
+/// share their leaf's box): lower corners into `lo`, upper into `hi`.
+template <int Dim> void cell_boxes(const CartesianMesh<Dim>& mesh, std::vector<Coords<Dim>>& lo,
+                                   std::vector<Coords<Dim>>& hi);
 
 } // namespace cartwheel

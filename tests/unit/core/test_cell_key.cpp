@@ -1,7 +1,7 @@
 // Cell keys: Morton interleaving against a bit-by-bit reference, code/decode round trips,
 // parent/child relations, curve order, neighbours at the boundary, the bit budget.
-#include "mesher/octree/cell_key.hpp"
-#include "mesher/octree/grid.hpp"
+#include "common/mesh/cell_key.hpp"
+#include "common/mesh/grid.hpp"
 #include "tests/support/input_error.hpp"
 
 #include <algorithm>

@@ -1,0 +1,65 @@
+#!/usr/bin/env bash
+# Benchmark of the steady solver on the RM-1 quickstart mesh (about 1M cells; issue: at most
+# 1.5 us x cores per cell per multigrid cycle, under 1 KB of peak memory per cell). Runs CYCLES
+# W-cycles (default 10) on 1 and 2 threads, and the same number of single-grid cycles to get
+# the cost of one Runge-Kutta stage, REPEAT times each (default 1, the machine is slow); prints
+# the medians and writes BUILD/benchmarks/solver_rm1.csv (benchmark,case,metric,value,unit,
+# threads,cells). A single-grid cycle is pre_smoothing (2) Runge-Kutta steps of 5 stages plus
+# the residual the cycle is monitored by: 11 residual evaluations.
+#   [CARTWHEEL_BUILD_DIR=DIR] benchmarks/solver_rm1.sh [CYCLES] [REPEAT]
+set -euo pipefail
+top=$(cd "$(dirname "$0")/.." && pwd)
+build=${CARTWHEEL_BUILD_DIR:-$top/build}
+mesher=$build/bin/mesher
+solver=$build/bin/solver
+for exe in "$mesher" "$solver"; do [ -x "$exe" ] || { echo "build first: $exe is missing" >&2; exit 1; }; done
+cycles=${1:-10}
+repeat=${2:-1}
+work=$build/benchmarks/solver_rm1
+mkdir -p "$work"
+csv=$build/benchmarks/solver_rm1.csv
+echo "benchmark,case,metric,value,unit,threads,cells" > "$csv.tmp"
+cp "$top/cases/quickstart/case.toml" "$work/case.toml"
+[ -f "$work/rm1.cwm" ] || "$mesher" "$work/case.toml" -o "$work/rm1.cwm" -q
+
+median() { sort -g | awk '{a[NR]=$1} END {print a[int((NR+1)/2)]}'; }
+
+run() { # label threads levels
+  local label=$1 threads=$2 levels=$3 per_cycle=() mem=() cells=""
+  for _ in $(seq "$repeat"); do
+    local log
+    log=$("$solver" "$work/case.toml" --mesh "$work/rm1.cwm" -o "$work/out" --cycles "$cycles" \
+          --threads "$threads" --multigrid-levels "$levels" 2>&1)
+    per_cycle+=("$(sed -n 's/.*cost: \([0-9.]*\) s per cycle.*/\1/p' <<<"$log")")
+    mem+=("$(sed -n 's/.*peak memory \([0-9]*\) bytes per cell.*/\1/p' <<<"$log")")
+    cells=$(sed -n 's/.*solver: \([0-9]*\) cells,.*/\1/p' <<<"$log")
+  done
+  local t m us
+  t=$(printf '%s\n' "${per_cycle[@]}" | median)
+  m=$(printf '%s\n' "${mem[@]}" | median)
+  us=$(awk -v t="$t" -v c="$cells" -v n="$threads" 'BEGIN {printf "%.3f", 1e6 * t * n / c}')
+  printf '%-12s threads %d: %8d cells, %7.3f s per cycle, %6.3f us x cores per cell per cycle, %5d bytes/cell\n' \
+    "$label" "$threads" "$cells" "$t" "$us" "$m"
+  {
+    echo "solver_rm1,$label,seconds_per_cycle,$t,s,$threads,$cells"
+    echo "solver_rm1,$label,us_cores_per_cell_per_cycle,$us,us,$threads,$cells"
+    echo "solver_rm1,$label,peak_memory_per_cell,$m,bytes,$threads,$cells"
+  } >> "$csv.tmp"
+  eval "t_${label//-/_}_$threads=$t"
+  eval "cells=$cells"
+  last_cells=$cells
+}
+
+echo "solver on RM-1 (quickstart mesh), $cycles cycles, median of $repeat run(s)"
+run w-cycle 1 0
+run w-cycle 2 0
+run single-grid 2 1
+speedup=$(awk -v a="$t_w_cycle_1" -v b="$t_w_cycle_2" 'BEGIN {printf "%.2f", a / b}')
+stage=$(awk -v t="$t_single_grid_2" -v c="$last_cells" 'BEGIN {printf "%.3f", 1e6 * t * 2 / 11 / c}')
+echo "speed-up 1 -> 2 threads: $speedup; one Runge-Kutta stage: $stage us x cores per cell"
+{
+  echo "solver_rm1,w-cycle,speedup_1_to_2_threads,$speedup,ratio,2,$last_cells"
+  echo "solver_rm1,single-grid,us_cores_per_cell_per_rk_stage,$stage,us,2,$last_cells"
+} >> "$csv.tmp"
+mv "$csv.tmp" "$csv"
+echo "wrote $csv"
