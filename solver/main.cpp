@@ -35,7 +35,7 @@ int main(int argc, char** argv) {
         ->check(CLI::PositiveNumber);
     add_common_options(app, common);
     return run_program("solver", app, argc, argv, common, [&]() -> int {
-        const SolverInputs inputs = validate_solver_inputs(case_file, mesh_file);
+        SolverInputs inputs = validate_solver_inputs(case_file, mesh_file);
         spdlog::info("inputs valid: case '{}' ({}D), mesh {}", inputs.c.info.name,
                      inputs.c.info.dimension, mesh_file);
         if (inputs.c.time.mode != TimeSettings::Mode::steady)
@@ -49,8 +49,8 @@ int main(int argc, char** argv) {
         options.multigrid_levels = multigrid_levels;
         options.mesh_id = inputs.mesh_id;
         const SteadyReport report = inputs.mesh3
-                                        ? solve_steady<3>(inputs.c, *inputs.mesh3, options)
-                                        : solve_steady<2>(inputs.c, *inputs.mesh2, options);
+                                        ? solve_steady<3>(inputs.c, std::move(*inputs.mesh3), options)
+                                        : solve_steady<2>(inputs.c, std::move(*inputs.mesh2), options);
         std::vector<std::string> loads;
         for (std::size_t i = 0; i < report.coefficients.size(); ++i)
             loads.push_back(

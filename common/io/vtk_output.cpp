@@ -86,7 +86,7 @@ template <int Dim> void write_surface_vtp(const std::filesystem::path& path,
 template <int Dim> void write_box_cells_vtu(const std::filesystem::path& path,
                                             const std::vector<std::array<double, Dim>>& lo,
                                             const std::vector<std::array<double, Dim>>& hi,
-                                            const std::vector<CellField>& fields) {
+                                            std::vector<CellField>& fields) {
     if (lo.size() != hi.size()) throw std::invalid_argument("write_box_cells_vtu: lo/hi sizes");
     using Point = std::array<double, 3>;
     struct PointHash {
@@ -96,41 +96,43 @@ template <int Dim> void write_box_cells_vtu(const std::filesystem::path& path,
             return h;
         }
     };
-    std::unordered_map<Point, vtkIdType, PointHash> index;
-    index.reserve(lo.size() * 2);
     vtkNew<vtkPoints> points;
     points->SetDataTypeToDouble();
-    auto point_id = [&](const Point& p) {
-        auto [it, fresh] = index.emplace(p, static_cast<vtkIdType>(index.size()));
-        if (fresh) points->InsertNextPoint(p[0], p[1], p[2]);
-        return it->second;
-    };
     vtkNew<vtkUnstructuredGrid> grid;
-    grid->Allocate(static_cast<vtkIdType>(lo.size()));
-    constexpr int corners = 1 << Dim;
-    for (std::size_t c = 0; c < lo.size(); ++c) {
-        vtkIdType ids[corners];
-        // VTK's voxel/pixel corner order is the bit order x, y, z (x fastest).
-        for (int k = 0; k < corners; ++k) {
-            Point p{0.0, 0.0, 0.0};
-            for (int a = 0; a < Dim; ++a)
-                p[static_cast<std::size_t>(a)] = (k >> a) & 1 ? hi[c][static_cast<std::size_t>(a)]
-                                                              : lo[c][static_cast<std::size_t>(a)];
-            ids[k] = point_id(p);
+    { // the corner index is freed before the arrays are attached and written
+        std::unordered_map<Point, vtkIdType, PointHash> index;
+        index.reserve(lo.size() * 2);
+        auto point_id = [&](const Point& p) {
+            auto [it, fresh] = index.emplace(p, static_cast<vtkIdType>(index.size()));
+            if (fresh) points->InsertNextPoint(p[0], p[1], p[2]);
+            return it->second;
+        };
+        grid->Allocate(static_cast<vtkIdType>(lo.size()));
+        constexpr int corners = 1 << Dim;
+        for (std::size_t c = 0; c < lo.size(); ++c) {
+            vtkIdType ids[corners];
+            // VTK's voxel/pixel corner order is the bit order x, y, z (x fastest).
+            for (int k = 0; k < corners; ++k) {
+                Point p{0.0, 0.0, 0.0};
+                for (int a = 0; a < Dim; ++a)
+                    p[static_cast<std::size_t>(a)] = (k >> a) & 1
+                                                         ? hi[c][static_cast<std::size_t>(a)]
+                                                         : lo[c][static_cast<std::size_t>(a)];
+                ids[k] = point_id(p);
+            }
+            grid->InsertNextCell(Dim == 3 ? VTK_VOXEL : VTK_PIXEL, corners, ids);
         }
-        grid->InsertNextCell(Dim == 3 ? VTK_VOXEL : VTK_PIXEL, corners, ids);
     }
     grid->SetPoints(points);
-    for (const CellField& field : fields) {
+    for (CellField& field : fields) {
         if (field.components < 1 ||
             field.values.size() != lo.size() * static_cast<std::size_t>(field.components))
             throw std::invalid_argument("cell field " + field.name + " has the wrong size");
         vtkNew<vtkDoubleArray> array;
         array->SetName(field.name.c_str());
         array->SetNumberOfComponents(field.components);
-        array->SetNumberOfTuples(static_cast<vtkIdType>(lo.size()));
-        for (std::size_t i = 0; i < field.values.size(); ++i)
-            array->SetValue(static_cast<vtkIdType>(i), field.values[i]);
+        // save = 1: VTK reads the caller's values in place and never frees them.
+        array->SetArray(field.values.data(), static_cast<vtkIdType>(field.values.size()), 1);
         grid->GetCellData()->AddArray(array);
     }
     write_atomically(path, [&](const std::filesystem::path& tmp) {
@@ -147,11 +149,11 @@ template <int Dim> void write_box_cells_vtu(const std::filesystem::path& path,
 template void write_box_cells_vtu<2>(const std::filesystem::path&,
                                      const std::vector<std::array<double, 2>>&,
                                      const std::vector<std::array<double, 2>>&,
-                                     const std::vector<CellField>&);
+                                     std::vector<CellField>&);
 template void write_box_cells_vtu<3>(const std::filesystem::path&,
                                      const std::vector<std::array<double, 3>>&,
                                      const std::vector<std::array<double, 3>>&,
-                                     const std::vector<CellField>&);
+                                     std::vector<CellField>&);
 template void write_surface_vtp(const std::filesystem::path&, const Surface<2>&,
                                 const std::vector<FacetField>&);
 template void write_surface_vtp(const std::filesystem::path&, const Surface<3>&,

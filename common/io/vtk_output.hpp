@@ -38,10 +38,11 @@ struct CellField {
 /// Writes axis-aligned boxes as a .vtu of voxels (3D) or pixels (2D, z = 0) with cell arrays
 /// `fields`. Corners with bit-identical coordinates are shared, so a mesh whose cells share
 /// their grid lines exactly comes out as one connected grid. Atomic; throws InputError if
-/// the file cannot be written.
+/// the file cannot be written. The field values are lent to VTK for the write, not copied (a
+/// million-cell solution carries a hundred megabytes of them), and come back unchanged.
 template <int Dim> void write_box_cells_vtu(const std::filesystem::path& path,
                                             const std::vector<std::array<double, Dim>>& lo,
                                             const std::vector<std::array<double, Dim>>& hi,
-                                            const std::vector<CellField>& fields);
+                                            std::vector<CellField>& fields);
 
 } // namespace cartwheel

@@ -72,7 +72,7 @@ SolutionSnapshots<Dim>::SolutionSnapshots(const OutputSettings& settings,
       m_folder(std::move(folder)), m_mesh(mesh), m_fine(fine), m_gas(gas), m_freestream(freestream),
       m_volume_series(m_folder / "solution.pvd"), m_surface_series(m_folder / "surface.pvd") {
     if (m_surface) {
-        if (mesh.wetted_surface.facet_count() == 0 && mesh.wall_count() > 0)
+        if (mesh.wetted_surface.facet_count() == 0 && fine.wall_count() > 0)
             spdlog::warn("the mesh carries no wetted surface (written by an older mesher?): "
                          "surface.vtp will be empty; re-run the mesher");
         m_facet_cell = facet_cells(mesh, fine);
@@ -95,6 +95,13 @@ template <int Dim> void SolutionSnapshots<Dim>::write(std::int64_t cycle, bool f
                                                       const LevelResidual<Dim>& residual,
                                                       const std::vector<Conserved<Dim>>& q,
                                                       const std::vector<Conserved<Dim>>& r) {
+    write(cycle, final, q, r, m_surface ? wall_pressures(residual, q) : std::vector<double>{});
+}
+
+template <int Dim> void SolutionSnapshots<Dim>::write(std::int64_t cycle, bool final,
+                                                      const std::vector<Conserved<Dim>>& q,
+                                                      const std::vector<Conserved<Dim>>& r,
+                                                      const std::vector<double>& wall_pressure) {
     const auto timestep = static_cast<double>(cycle);
     const std::string tag = final ? std::string() : fmt::format("_{:06d}", cycle);
     // The final files join a collection unless the same cycle's numbered snapshot is in it.
@@ -105,8 +112,7 @@ template <int Dim> void SolutionSnapshots<Dim>::write(std::int64_t cycle, bool f
     }
     if (m_surface) {
         const std::string name = "surface" + tag + ".vtp";
-        write_surface_cp_vtp(m_folder / name, m_mesh, m_freestream, m_facet_cell,
-                             wall_pressures(residual, q));
+        write_surface_cp_vtp(m_folder / name, m_mesh, m_freestream, m_facet_cell, wall_pressure);
         if (!final || !m_surface_series.has(timestep)) m_surface_series.add(timestep, name);
     }
 }

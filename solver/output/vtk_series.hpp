@@ -60,6 +60,10 @@ template <int Dim> class SolutionSnapshots {
     /// pressures); `r` is the residual of `q`.
     void write(std::int64_t cycle, bool final, const LevelResidual<Dim>& residual,
                const std::vector<Conserved<Dim>>& q, const std::vector<Conserved<Dim>>& r);
+    /// The same with the per-cell wall pressures already taken (wall_pressures in
+    /// vtk_solution.hpp), so that the solver may free its working memory first.
+    void write(std::int64_t cycle, bool final, const std::vector<Conserved<Dim>>& q,
+               const std::vector<Conserved<Dim>>& r, const std::vector<double>& wall_pressure);
 
   private:
     bool m_volume;

@@ -36,17 +36,6 @@ template <int Dim> PrimitiveVector<Dim> as_vector(const Primitive<Dim>& w) {
     return as_primitive_vector<Dim>(w);
 }
 
-/// Counting sort of (cell, item) pairs into CSR offsets; `items` come out per cell in the
-/// order they were added (increasing item index when added in that order).
-struct CsrBuilder {
-    std::vector<std::size_t> start;
-    explicit CsrBuilder(std::size_t cells) : start(cells + 1, 0) {}
-    void count(std::int32_t cell) { ++start[static_cast<std::size_t>(cell) + 1]; }
-    void finish_counts() {
-        for (std::size_t c = 1; c < start.size(); ++c) start[c] += start[c - 1];
-    }
-};
-
 void check_cell(std::int32_t cell, std::size_t cells, const char* what) {
     if (cell < 0 || static_cast<std::size_t>(cell) >= cells)
         throw std::invalid_argument(std::string("least-squares stencil: ") + what +
@@ -56,9 +45,9 @@ void check_cell(std::int32_t cell, std::size_t cells, const char* what) {
 
 } // namespace
 
-template <int Dim>
-LeastSquaresStencil<Dim>::LeastSquaresStencil(const FlowLevel<Dim>& level,
-                                              const LeastSquaresOptions& options) {
+template <int Dim> LeastSquaresStencil<Dim>::LeastSquaresStencil(const FlowLevel<Dim>& level,
+                                                                 const LeastSquaresOptions& options)
+    : m_level(&level) {
     if (!(options.max_condition > 1.0))
         throw std::invalid_argument("least-squares stencil: max_condition must be > 1");
     const std::size_t cells = level.cell_count();
@@ -75,39 +64,47 @@ LeastSquaresStencil<Dim>::LeastSquaresStencil(const FlowLevel<Dim>& level,
     for (const std::int32_t c : level.boundary_cell) check_cell(c, cells, "a boundary face");
     for (const std::int32_t c : level.wall_cell) check_cell(c, cells, "a wall piece");
 
+    // 32-bit CSR offsets: 2 interior-face entries per face plus the box faces and walls.
+    if (2 * faces + level.boundary_count() + level.wall_count() >
+        std::numeric_limits<std::int32_t>::max())
+        throw std::invalid_argument("least-squares stencil: more than 2^31 reconstruction points");
+    m_faces = faces;
+    m_boxes = level.boundary_count();
+
     // Reconstruction points: interior faces, boundary faces, walls (each group in index order).
-    CsrBuilder points(cells);
+    std::vector<std::uint32_t> start(cells + 1, 0);
+    const auto count = [&](std::int32_t cell) { ++start[static_cast<std::size_t>(cell) + 1]; };
     for (const auto& fc : level.face_cells) {
-        points.count(fc[0]);
-        points.count(fc[1]);
+        count(fc[0]);
+        count(fc[1]);
     }
-    for (const std::int32_t c : level.boundary_cell) points.count(c);
+    for (const std::int32_t c : level.boundary_cell) count(c);
     // A wall piece of zero area carries no flux, so the solver does not reconstruct there.
     const auto reconstructs_at_wall = [&](std::size_t w) {
         return !level.wall_area[w].isZero(0.0);
     };
     for (std::size_t w = 0; w < level.wall_count(); ++w)
-        if (reconstructs_at_wall(w)) points.count(level.wall_cell[w]);
-    points.finish_counts();
-    m_point_start = points.start;
-    m_point_offset.resize(m_point_start.back());
-    std::vector<std::size_t> fill(m_point_start.begin(), m_point_start.end() - 1);
+        if (reconstructs_at_wall(w)) count(level.wall_cell[w]);
+    for (std::size_t c = 1; c <= cells; ++c) start[c] += start[c - 1];
+    m_point_start = start;
+    m_point.resize(m_point_start.back());
+    std::vector<std::uint32_t> fill(m_point_start.begin(), m_point_start.end() - 1);
     // Face neighbours, with repeats, in the same order as the interior-face points.
     std::vector<std::int32_t> face_neighbour(m_point_start.back(), -1);
-    const auto add_point = [&](std::int32_t cell, const Vec<Dim>& at, std::int32_t other) {
+    const auto add_point = [&](std::int32_t cell, std::size_t id, std::int32_t other) {
         const auto c = static_cast<std::size_t>(cell);
         face_neighbour[fill[c]] = other;
-        m_point_offset[fill[c]++] = at - level.centroid[c];
+        m_point[fill[c]++] = static_cast<std::int32_t>(id);
     };
     for (std::size_t f = 0; f < faces; ++f) {
         const auto [owner, neighbour] = level.face_cells[f];
-        add_point(owner, level.face_centroid[f], neighbour);
-        add_point(neighbour, level.face_centroid[f], owner);
+        add_point(owner, f, neighbour);
+        add_point(neighbour, f, owner);
     }
     for (std::size_t b = 0; b < level.boundary_count(); ++b)
-        add_point(level.boundary_cell[b], level.boundary_centroid[b], -1);
+        add_point(level.boundary_cell[b], faces + b, -1);
     for (std::size_t w = 0; w < level.wall_count(); ++w)
-        if (reconstructs_at_wall(w)) add_point(level.wall_cell[w], level.wall_centroid[w], -1);
+        if (reconstructs_at_wall(w)) add_point(level.wall_cell[w], faces + m_boxes + w, -1);
 
     // Distinct neighbours per cell, sorted (serial: linear in the face count, built once).
     m_neighbour_start.assign(cells + 1, 0);
@@ -120,11 +117,11 @@ LeastSquaresStencil<Dim>::LeastSquaresStencil(const FlowLevel<Dim>& level,
         std::sort(scratch.begin(), scratch.end());
         scratch.erase(std::unique(scratch.begin(), scratch.end()), scratch.end());
         m_neighbour.insert(m_neighbour.end(), scratch.begin(), scratch.end());
-        m_neighbour_start[c + 1] = m_neighbour.size();
+        m_neighbour_start[c + 1] = static_cast<std::uint32_t>(m_neighbour.size());
     }
+    m_neighbour.shrink_to_fit();
 
-    // Normal matrices, their conditioning and inverses, the weight vectors (parallel per cell).
-    m_weight.assign(m_neighbour.size(), Vec<Dim>::Zero());
+    // Normal matrices, their conditioning and inverses (parallel per cell).
     m_inverse_normal.assign(cells, {});
     m_condition.assign(cells, std::numeric_limits<double>::infinity());
     m_first_order.assign(cells, 1);
@@ -148,14 +145,7 @@ LeastSquaresStencil<Dim>::LeastSquaresStencil(const FlowLevel<Dim>& level,
                 m_condition[c] = lambda_max / lambda_min;
                 if (!(m_condition[c] <= options.max_condition)) continue;
                 m_first_order[c] = 0;
-                const Matrix<Dim> inverse = normal.inverse();
-                m_inverse_normal[c] = pack<Dim>(inverse);
-                for (std::size_t e = m_neighbour_start[c]; e < m_neighbour_start[c + 1]; ++e) {
-                    const Vec<Dim> d = level.centroid[static_cast<std::size_t>(m_neighbour[e])] -
-                                       level.centroid[c];
-                    const double distance2 = d.squaredNorm();
-                    if (distance2 > 0.0) m_weight[e] = inverse * d / distance2;
-                }
+                m_inverse_normal[c] = pack<Dim>(normal.inverse());
             }
         });
     m_first_order_count = static_cast<std::size_t>(
@@ -173,19 +163,22 @@ LeastSquaresStencil<Dim>::inverse_normal_matrix(std::size_t cell) const {
 
 namespace {
 
-/// G_c = sum_n (v_n - v_c) a_n^T (file comment of least_squares.hpp).
+/// G_c = [sum_n w_n (v_n - v_c) d_n^T] M^{-1} (file comment of least_squares.hpp).
 template <int Dim, class Value>
 PrimitiveGradient<Dim> cell_gradient(std::size_t c, const LeastSquaresStencil<Dim>& stencil,
                                      std::span<const Value> values) {
+    if (stencil.first_order(c)) return PrimitiveGradient<Dim>::Zero();
     const PrimitiveVector<Dim> centre = as_vector<Dim>(values[c]);
-    const auto neighbours = stencil.neighbours(c);
-    const auto weights = stencil.weights(c);
-    PrimitiveGradient<Dim> g = PrimitiveGradient<Dim>::Zero();
-    for (std::size_t e = 0; e < neighbours.size(); ++e) {
-        const auto n = static_cast<std::size_t>(neighbours[e]);
-        g.noalias() += (as_vector<Dim>(values[n]) - centre) * weights[e].transpose();
+    const Vec<Dim>& x = stencil.centroid(c);
+    PrimitiveGradient<Dim> moments = PrimitiveGradient<Dim>::Zero();
+    for (const std::int32_t neighbour : stencil.neighbours(c)) {
+        const auto n = static_cast<std::size_t>(neighbour);
+        const Vec<Dim> d = stencil.centroid(n) - x;
+        const double distance2 = d.squaredNorm();
+        if (!(distance2 > 0.0)) continue;
+        moments.noalias() += (as_vector<Dim>(values[n]) - centre) * (d / distance2).transpose();
     }
-    return g;
+    return moments * stencil.inverse_normal_matrix(c);
 }
 
 template <int Dim, class Value> void gradients_of(const LeastSquaresStencil<Dim>& stencil,

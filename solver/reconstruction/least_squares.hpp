@@ -22,20 +22,25 @@
 ///   M = sum w d d^T = sum of the unit dyads of the neighbour directions is dimensionless,
 ///   its trace is the neighbour count and its eigenvalues say how well each direction is
 ///   sampled, whatever the cell size: the conditioning test below is purely geometric.
-/// - Gradient G_c = sum_n (v_n - v_c) a_n^T with a_n = w_n M^{-1} d_n, the per-entry weight
-///   vectors precomputed here (units 1 / length). Exact for any linear field, any centroids.
+/// - Gradient G_c = [sum_n w_n (v_n - v_c) d_n^T] M^{-1}. Only M^{-1} (packed, symmetric) is
+///   stored per cell; d_n and w_n come from the centroids each time, which costs a few flops
+///   per neighbour and saves the 24 B weight vector per stencil entry (memory, not flops, is
+///   what limits a million-cell run). Exact for any linear field, any centroids.
 /// - First-order cells: no neighbour, or lambda_max / lambda_min of M above
 ///   LeastSquaresOptions::max_condition (a single neighbour, collinear or nearly collinear
-///   neighbours: a tiny cut cell). Their weights are zero, hence a zero gradient; counted.
+///   neighbours: a tiny cut cell). Their gradient is zero; counted.
 /// - Reconstruction points of cell c, where the solver evaluates the reconstructed state and
 ///   the limiters check it: the centroids of its interior faces (every face, in increasing face
 ///   index), then of its domain-box faces, then of its wall pieces of nonzero area (a piece of
-///   zero area carries no flux); stored as offsets x_point - x_c.
+///   zero area carries no flux). Stored as point ids in the flux-slot numbering of
+///   discretization/flux_slots.hpp (face f; faces + b for box face b; faces + boxes + w for wall
+///   piece w), 4 B each; point_offsets(c) yields the offsets x_point - x_c from the level.
 
 #include "solver/mesh/flow_level.hpp"
 #include "solver/physics/gas.hpp"
 
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <span>
 #include <type_traits>
@@ -69,7 +74,7 @@ struct LeastSquaresOptions {
 };
 
 /// The per-cell least-squares data of one FlowLevel, precomputed once (geometry only).
-/// Holds copies of what it needs: the level may be destroyed afterwards. Cell -> data tables
+/// Keeps a reference to the level, which must outlive the stencil. Cell -> data tables
 /// are CSR, so the gradient and limiter loops run over cells in parallel and each thread writes
 /// only its own cells (deterministic: no scatter, no atomics).
 template <int Dim> class LeastSquaresStencil {
@@ -90,18 +95,54 @@ template <int Dim> class LeastSquaresStencil {
         return {m_neighbour.data() + m_neighbour_start[cell],
                 m_neighbour_start[cell + 1] - m_neighbour_start[cell]};
     }
-    /// Weight vectors a_n = w_n M^{-1} d_n, one per neighbour (same order); zero when the cell
-    /// is first order. Units 1 / length.
-    std::span<const Vec<Dim>> weights(std::size_t cell) const {
-        return {m_weight.data() + m_neighbour_start[cell],
-                m_neighbour_start[cell + 1] - m_neighbour_start[cell]};
+    /// The reconstruction points of one cell as offsets x_point - x_c (a range of Vec<Dim>
+    /// values computed from the level): interior faces, then domain-box faces, then wall
+    /// pieces (see the file comment).
+    class PointOffsets {
+      public:
+        class Iterator {
+          public:
+            using value_type = Vec<Dim>;
+            using difference_type = std::ptrdiff_t;
+            Iterator(const LeastSquaresStencil* s, std::size_t cell, const std::int32_t* at)
+                : m_s(s), m_cell(cell), m_at(at) {}
+            Vec<Dim> operator*() const { return m_s->point(*m_at) - m_s->centroid(m_cell); }
+            Iterator& operator++() {
+                ++m_at;
+                return *this;
+            }
+            bool operator!=(const Iterator& o) const { return m_at != o.m_at; }
+            bool operator==(const Iterator& o) const { return m_at == o.m_at; }
+
+          private:
+            const LeastSquaresStencil* m_s;
+            std::size_t m_cell;
+            const std::int32_t* m_at;
+        };
+        PointOffsets(const LeastSquaresStencil* s, std::size_t cell) : m_s(s), m_cell(cell) {}
+        Iterator begin() const {
+            return {m_s, m_cell, m_s->m_point.data() + m_s->m_point_start[m_cell]};
+        }
+        Iterator end() const {
+            return {m_s, m_cell, m_s->m_point.data() + m_s->m_point_start[m_cell + 1]};
+        }
+        std::size_t size() const {
+            return m_s->m_point_start[m_cell + 1] - m_s->m_point_start[m_cell];
+        }
+
+      private:
+        const LeastSquaresStencil* m_s;
+        std::size_t m_cell;
+    };
+    PointOffsets point_offsets(std::size_t cell) const { return {this, cell}; }
+    /// Position of reconstruction point `id` (flux-slot numbering, file comment).
+    const Vec<Dim>& point(std::int32_t id) const {
+        const auto i = static_cast<std::size_t>(id);
+        if (i < m_faces) return m_level->face_centroid[i];
+        if (i < m_faces + m_boxes) return m_level->boundary_centroid[i - m_faces];
+        return m_level->wall_centroid[i - m_faces - m_boxes];
     }
-    /// Offsets x_point - x_c of the reconstruction points of `cell`: interior faces, then
-    /// domain-box faces, then wall pieces (see the file comment).
-    std::span<const Vec<Dim>> point_offsets(std::size_t cell) const {
-        return {m_point_offset.data() + m_point_start[cell],
-                m_point_start[cell + 1] - m_point_start[cell]};
-    }
+    const Vec<Dim>& centroid(std::size_t cell) const { return m_level->centroid[cell]; }
     /// M^{-1} of `cell` (dimensionless; zero for a first-order cell).
     Eigen::Matrix<double, Dim, Dim> inverse_normal_matrix(std::size_t cell) const;
     /// lambda_max / lambda_min of M (+infinity when singular or without neighbours).
@@ -112,11 +153,13 @@ template <int Dim> class LeastSquaresStencil {
     std::size_t first_order_count() const { return m_first_order_count; }
 
   private:
-    std::vector<std::size_t> m_neighbour_start; ///< cell_count + 1 CSR offsets
+    const FlowLevel<Dim>* m_level;
+    std::size_t m_faces = 0; ///< interior faces of the level (point-id numbering)
+    std::size_t m_boxes = 0; ///< domain-box faces of the level
+    std::vector<std::uint32_t> m_neighbour_start; ///< cell_count + 1 CSR offsets
     std::vector<std::int32_t> m_neighbour;
-    std::vector<Vec<Dim>> m_weight;
-    std::vector<std::size_t> m_point_start; ///< cell_count + 1 CSR offsets
-    std::vector<Vec<Dim>> m_point_offset;
+    std::vector<std::uint32_t> m_point_start; ///< cell_count + 1 CSR offsets
+    std::vector<std::int32_t> m_point;        ///< point ids (file comment)
     std::vector<std::array<double, packed_size>> m_inverse_normal;
     std::vector<double> m_condition;
     std::vector<std::uint8_t> m_first_order;

@@ -8,18 +8,21 @@
 #include "solver/output/csv_table.hpp"
 #include "solver/output/restart.hpp"
 #include "solver/output/vtk_series.hpp"
+#include "solver/output/vtk_solution.hpp"
 #include "solver/settings.hpp"
 
 #include "common/log/log.hpp"
 
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
+#include <tbb/global_control.h>
 #include <tbb/task_arena.h>
 
 #include <array>
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <memory>
 
 namespace cartwheel {
 
@@ -31,6 +34,20 @@ Conserved<Dim> residual_norms(const std::vector<Conserved<Dim>>& r, const FlowLe
     Conserved<Dim> sum = Conserved<Dim>::Zero();
     for (std::size_t i = 0; i < r.size(); ++i) sum += (r[i] / level.volume[i]).cwiseAbs2();
     return (sum / static_cast<double>(std::max<std::size_t>(r.size(), 1))).cwiseSqrt();
+}
+
+/// The cell with the largest |density residual| / volume (the one the L2 norm is most
+/// sensitive to), for the log: a convergence stall usually sits in a few cells.
+template <int Dim>
+std::size_t worst_residual_cell(const std::vector<Conserved<Dim>>& r, const FlowLevel<Dim>& level) {
+    std::size_t worst = 0;
+    double largest = -1.0;
+    for (std::size_t i = 0; i < r.size(); ++i)
+        if (const double v = std::abs(r[i][0]) / level.volume[i]; v > largest) {
+            largest = v;
+            worst = i;
+        }
+    return worst;
 }
 
 /// First cell whose state or residual is not finite, or -1.
@@ -65,9 +82,33 @@ std::vector<std::string> forces_columns(int dim, const std::vector<std::string>&
 
 } // namespace
 
-template <int Dim> SteadyReport solve_steady(const Case& c, const CartesianMesh<Dim>& mesh,
-                                             const SteadyOptions& options,
-                                             std::vector<Conserved<Dim>>* final_state) {
+namespace {
+
+/// Frees what the solver copied into its flow levels (faces, walls, centroids, multigrid
+/// parents): about 200 B per cell of a 3D mesh that would otherwise sit idle through the run.
+/// What stays (cell keys, levels, regions, flags, volumes, components, the wetted surface) is
+/// what the snapshots need.
+template <int Dim> void release_flow_geometry(CartesianMesh<Dim>& mesh) {
+    auto drop = [](auto& v) { std::remove_reference_t<decltype(v)>().swap(v); };
+    drop(mesh.centroid);
+    drop(mesh.face_cells);
+    drop(mesh.face_axis);
+    drop(mesh.face_area);
+    drop(mesh.face_centroid);
+    drop(mesh.wall_cell);
+    drop(mesh.wall_component);
+    drop(mesh.wall_area);
+    drop(mesh.wall_centroid);
+    drop(mesh.parent);
+    drop(mesh.coarse_volume);
+}
+
+/// The steady solve; `releasable`, if given, is `mesh` itself, whose flow geometry may be freed
+/// once the flow levels hold it.
+template <int Dim> SteadyReport solve_steady_on(const Case& c, const CartesianMesh<Dim>& mesh,
+                                                CartesianMesh<Dim>* releasable,
+                                                const SteadyOptions& options,
+                                                std::vector<Conserved<Dim>>* final_state) {
     const auto start = std::chrono::steady_clock::now();
     auto seconds = [&] {
         return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -75,9 +116,12 @@ template <int Dim> SteadyReport solve_steady(const Case& c, const CartesianMesh<
     const Gas gas{c.freestream.gamma};
     const std::vector<FlowLevel<Dim>> levels = make_flow_levels(
         mesh, options.multigrid_levels >= 0 ? options.multigrid_levels : c.solver.multigrid_levels);
+    if (releasable) release_flow_geometry(*releasable);
     const BoundaryData<Dim> boundary = boundary_data_of<Dim>(c, gas);
-    Multigrid<Dim> mg(levels, gas, spatial_scheme_of(c.solver), boundary,
-                      multigrid_settings_of(c.solver));
+    // Held by pointer so that its working memory can be freed before the final snapshot.
+    auto multigrid = std::make_unique<Multigrid<Dim>>(levels, gas, spatial_scheme_of(c.solver),
+                                                      boundary, multigrid_settings_of(c.solver));
+    Multigrid<Dim>& mg = *multigrid;
     spdlog::info("solver: {} cells, {} faces, {} walls; {} multigrid level(s)",
                  levels[0].cell_count(), levels[0].face_count(), levels[0].wall_count(),
                  levels.size());
@@ -212,6 +256,14 @@ template <int Dim> SteadyReport solve_steady(const Case& c, const CartesianMesh<
             spdlog::info("cycle {:5d}  res_rho {:.3e} ({:.2f} orders)  {} {:.5f}  {} {:.5f}", cycle,
                          norms[0], orders, report.coefficient_names[0], coefficients[0],
                          report.coefficient_names[1], coefficients[1]);
+        if (spdlog::should_log(spdlog::level::debug)) {
+            const std::size_t w = worst_residual_cell<Dim>(mg.residual(0), levels[0]);
+            spdlog::debug("  largest |res_rho| in cell {} at ({:.4g}), level {}, volume {:.3e}: "
+                          "{:.3e}",
+                          w, fmt::join(levels[0].centroid[w], ", "),
+                          int{levels[0].refinement_level[w]}, levels[0].volume[w],
+                          std::abs(mg.residual(0)[w][0]) / levels[0].volume[w]);
+        }
         if (writing && cycle % 25 == 0) {
             history.flush();
             forces.flush();
@@ -234,32 +286,62 @@ template <int Dim> SteadyReport solve_steady(const Case& c, const CartesianMesh<
         report.component_coefficients.push_back(load_coefficients(Dim, l, reference));
     report.positivity_guards = mg.positivity_guards();
     report.rejected_corrections = mg.rejected_corrections();
+    if (final_state) *final_state = mg.solution();
     if (writing) {
         history.flush();
         forces.flush();
         save_restart(mg.solution(), cycle);
-        snapshots.write(cycle, true, mg.discretization(0), mg.solution(), mg.residual(0));
+        // The final snapshot once the solver's working memory is freed, so that the VTK grid
+        // it builds (about 300 B per cell) does not add to the run's peak.
+        const std::vector<double> wall_pressure =
+            wall_pressures(mg.discretization(0), mg.solution());
+        const std::vector<Conserved<Dim>> q = std::move(mg.solution());
+        const std::vector<Conserved<Dim>> r = mg.residual(0);
+        std::vector<Conserved<Dim>>().swap(last_good);
+        multigrid.reset();
+        snapshots.write(cycle, true, q, r, wall_pressure);
     }
     report.seconds = seconds();
     const int cycles_run = static_cast<int>(report.density_residual.size());
     spdlog::info("steady: {} cycles, residual down {:.2f} orders ({}), {:.2f} s", report.cycles,
                  report.orders, report.converged ? "converged" : "cycle cap reached",
                  report.seconds);
+    // The threads the run could use: the smaller of the arena and a global_control limit.
+    const auto threads = static_cast<int>(std::min<std::size_t>(
+        static_cast<std::size_t>(tbb::this_task_arena::max_concurrency()),
+        tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism)));
     if (cycles_run > 0)
         spdlog::info("cost: {:.4f} s per cycle, {:.3f} us x cores per cell per cycle ({} threads), "
                      "peak memory {} bytes per cell",
                      report.cycle_seconds / cycles_run,
-                     1e6 * report.cycle_seconds * tbb::this_task_arena::max_concurrency() /
+                     1e6 * report.cycle_seconds * threads /
                          (cycles_run * static_cast<double>(levels[0].cell_count())),
-                     tbb::this_task_arena::max_concurrency(),
+                     threads,
                      peak_memory_bytes() / std::max<std::size_t>(levels[0].cell_count(), 1));
-    if (final_state) *final_state = mg.solution();
     return report;
+}
+
+} // namespace
+
+template <int Dim> SteadyReport solve_steady(const Case& c, const CartesianMesh<Dim>& mesh,
+                                             const SteadyOptions& options,
+                                             std::vector<Conserved<Dim>>* final_state) {
+    return solve_steady_on<Dim>(c, mesh, nullptr, options, final_state);
+}
+
+template <int Dim> SteadyReport solve_steady(const Case& c, CartesianMesh<Dim>&& mesh,
+                                             const SteadyOptions& options,
+                                             std::vector<Conserved<Dim>>* final_state) {
+    return solve_steady_on<Dim>(c, mesh, &mesh, options, final_state);
 }
 
 template SteadyReport solve_steady(const Case&, const CartesianMesh<2>&, const SteadyOptions&,
                                    std::vector<Conserved<2>>*);
 template SteadyReport solve_steady(const Case&, const CartesianMesh<3>&, const SteadyOptions&,
+                                   std::vector<Conserved<3>>*);
+template SteadyReport solve_steady(const Case&, CartesianMesh<2>&&, const SteadyOptions&,
+                                   std::vector<Conserved<2>>*);
+template SteadyReport solve_steady(const Case&, CartesianMesh<3>&&, const SteadyOptions&,
                                    std::vector<Conserved<3>>*);
 
 } // namespace cartwheel

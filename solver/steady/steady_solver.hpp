@@ -53,5 +53,11 @@ struct SteadyReport {
 template <int Dim> SteadyReport solve_steady(const Case& c, const CartesianMesh<Dim>& mesh,
                                              const SteadyOptions& options,
                                              std::vector<Conserved<Dim>>* final_state = nullptr);
+/// The same, consuming `mesh`: once the flow levels are built, the mesh's faces, walls and
+/// multigrid tables are freed (about 200 B per cell in 3D), so a large run holds one copy of
+/// its geometry. What the VTK snapshots need stays.
+template <int Dim> SteadyReport solve_steady(const Case& c, CartesianMesh<Dim>&& mesh,
+                                             const SteadyOptions& options,
+                                             std::vector<Conserved<Dim>>* final_state = nullptr);
 
 } // namespace cartwheel
