@@ -26,6 +26,8 @@ cartwheel_module(NAME core
     io/container.cpp
     mesh/cartesian_mesh.cpp
     mesh/cell_key.cpp
+    mesh/mesh_content_id.cpp
+    mesh/mesh_difference.cpp
     mesh/grid.cpp
     io/vtk_output.cpp
     log/log.cpp

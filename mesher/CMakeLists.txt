@@ -12,4 +12,6 @@ cartwheel_stage(NAME mesher
     case_geometry.cpp
     geometry_commands.cpp
     mesh_command.cpp
+    step_output.cpp
+    step_plan.cpp
   LIBS cartwheel::mesher_octree cartwheel::mesher_cutcell cartwheel::mesher_surface)

@@ -15,7 +15,7 @@
 namespace cartwheel {
 
 struct MeshOptions {
-    int multigrid_levels = 6; ///< levels in all, the fine one included (>= 1)
+    int multigrid_levels = 4; ///< levels in all, the fine one included (>= 1)
 };
 
 /// What the build found and measured, for the summary and the tests.

@@ -26,7 +26,58 @@ double step_time(const Case& c, std::int64_t step) {
     return static_cast<double>(step) * *c.time.dt_s;
 }
 
+bool StepPlacement::same_position(const StepPlacement& other) const {
+    // Plain comparison: 0.0 and -0.0 turn nothing (rotations skip a zero angle, and a 2D turn
+    // by -0.0 gives the same coordinates), so they are the same position.
+    return canard_deg == other.canard_deg && pitch_deg == other.pitch_deg;
+}
+
+StepPlacement step_placement(const Case& c, std::int64_t step) {
+    StepPlacement p;
+    p.step = step;
+    p.time_s = step_time(c, step);
+    if (c.motion.canards) p.canard_deg = c.motion.canards->motion.deflection_deg(p.time_s);
+    if (c.motion.pitching && c.motion.pitching->treatment == PitchingSettings::Treatment::relative)
+        p.pitch_deg = c.motion.pitching->motion.alpha_deg(p.time_s);
+    return p;
+}
+
 namespace {
+
+/// Moves the vertices of the components named in `names` by `move` (a rigid motion). Throws
+/// InputError if a name is unknown or a moved vertex is shared with a component that stays
+/// (the surface would tear), as rotate_components does.
+template <int Dim, class Move> void move_components(Surface<Dim>& surface,
+                                                    const std::vector<std::string>& names,
+                                                    const std::string& what, Move&& move) {
+    std::vector<char> moving(surface.components.size(), 0);
+    for (const std::string& name : names) {
+        const int k = surface.find_component(name);
+        if (k < 0) throw InputError(fmt::format("{}: no component '{}'", what, name));
+        moving[static_cast<std::size_t>(k)] = 1;
+    }
+    // 0: unused, 1: used by moving facets only, 2: used by a facet that stays.
+    std::vector<char> state(surface.vertices.size(), 0);
+    for (std::size_t f = 0; f < surface.facets.size(); ++f) {
+        const bool moves = moving[static_cast<std::size_t>(surface.facet_component[f])] != 0;
+        for (std::int32_t v : surface.facets[f]) {
+            char& s = state[static_cast<std::size_t>(v)];
+            s = moves ? (s == 0 ? 1 : s) : 2;
+        }
+    }
+    for (std::size_t f = 0; f < surface.facets.size(); ++f) {
+        if (!moving[static_cast<std::size_t>(surface.facet_component[f])]) continue;
+        for (std::int32_t v : surface.facets[f])
+            if (state[static_cast<std::size_t>(v)] == 2)
+                throw InputError(fmt::format(
+                    "{}: vertex {} of component '{}' is shared with a component that does not "
+                    "move",
+                    what, v + 1,
+                    surface.components[static_cast<std::size_t>(surface.facet_component[f])].name));
+    }
+    for (std::size_t v = 0; v < surface.vertices.size(); ++v)
+        if (state[v] == 1) surface.vertices[v] = move(surface.vertices[v]);
+}
 
 /// Renames a file part's tagged components as the case names them.
 void apply_names(Triangulation& surface, const FilePart& part) {
@@ -102,18 +153,29 @@ template <int Dim> CaseSurface<Dim> assemble_case_surface(const Case& c, std::in
                                          "that name",
                                          c.info.file.string(), name));
 
-    if (const auto& canards = c.motion.canards) {
-        out.canard_deflection_deg = canards->motion.deflection_deg(out.time_s);
+    const StepPlacement placement = step_placement(c, step);
+    if (placement.canard_deg) {
+        const CanardSettings& canards = *c.motion.canards;
+        out.canard_deflection_deg = *placement.canard_deg;
         if constexpr (Dim == 3) {
             if (out.canard_deflection_deg != 0.0)
-                rotate_components(out.surface, canards->components, canards->hinge.point,
-                                  canards->hinge.axis, out.canard_deflection_deg);
+                rotate_components(out.surface, canards.components, canards.hinge.point,
+                                  canards.hinge.axis, out.canard_deflection_deg);
         }
     }
-    if (c.motion.pitching && c.motion.pitching->treatment == PitchingSettings::Treatment::relative)
-        throw InputError(fmt::format("{}: motion.pitching: relative pitching (components moving "
-                                     "through a fixed mesh) is not supported yet",
-                                     c.info.file.string()));
+    if (placement.pitch_deg) {
+        // The components' own alpha(t_n) about the pitch point, through the fixed mesh. The
+        // motion does the turning: its pitch point is stored as (x, 0, y) for a 2D case
+        // (case.hpp), and its 2D map uses the (x, y) of that point, so the embedding is never
+        // unpacked here.
+        const PitchingSettings& pitching = *c.motion.pitching;
+        out.pitch_deg = *placement.pitch_deg;
+        const double t = placement.time_s;
+        const std::string what = fmt::format("{}: motion.pitching", c.info.file.string());
+        if (out.pitch_deg != 0.0)
+            move_components(out.surface, pitching.components, what,
+                            [&](const Vec<Dim>& x) { return pitching.motion.to_inertial(x, t); });
+    }
     // Turning whole components rigidly changes no shell's validity or volume (to round-off):
     // the part checks stand.
     return out;
@@ -142,6 +204,7 @@ template <int Dim> void log_surface_summary(const CaseSurface<Dim>& s) {
                  s.report.total_volume);
     if (s.canard_deflection_deg != 0.0)
         spdlog::info("  canards deflected by {:.6g} deg", s.canard_deflection_deg);
+    if (s.pitch_deg != 0.0) spdlog::info("  components pitched by {:.6g} deg", s.pitch_deg);
 }
 
 template CaseSurface<2> assemble_case_surface<2>(const Case&, std::int64_t);

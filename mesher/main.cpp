@@ -4,6 +4,7 @@
 #include "mesher/case_geometry.hpp"
 #include "mesher/geometry_commands.hpp"
 #include "mesher/mesh_command.hpp"
+#include "mesher/step_plan.hpp"
 
 #include <iostream>
 
@@ -16,6 +17,7 @@ int main(int argc, char** argv) {
                  "mesher"};
     app.footer("Examples:\n"
                "  mesher geometry cases/quickstart/case.toml -o rm1.tri --vtp rm1.vtp\n"
+               "  mesher plan cases/rm1-dither/case.toml -o out/steps.mk\n"
                "  mesher check body.stl --repair -o body.tri\n"
                "  mesher shape sphere radius=0.5 subdivisions=5 -o sphere.tri\n"
                "  mesher shape --list");
@@ -29,11 +31,16 @@ int main(int argc, char** argv) {
     app.add_option("--step", mesh_request.step, "Time step to mesh (default 0)")
         ->check(CLI::NonNegativeNumber);
     app.add_option("-o,--output", mesh_output, "Mesh file to write");
+    std::string base_mesh;
+    app.add_option("--base", base_mesh,
+                   "Store the step as its difference from this full mesh of the same case "
+                   "(kind mesh_difference: only the rows that differ; read with read_step_mesh)")
+        ->check(CLI::ExistingFile);
     app.add_option("--vtk", vtk_output,
                    "Also write the cells as a ParaView .vtu (cut flag, volume fraction, level, "
                    "region, component) and the wetted surface beside it (<stem>_surface.vtp)");
     app.add_option("--multigrid-levels", mesh_request.multigrid_levels,
-                   "Multigrid levels in all, the fine one included (default 6; the solver leaves "
+                   "Multigrid levels in all, the fine one included (default 4; the solver leaves "
                    "out levels that barely coarsen)")
         ->check(CLI::Range(1, 12));
 
@@ -78,6 +85,20 @@ int main(int argc, char** argv) {
     shape_cmd->add_option("-o,--output", shape_output, "Surface file (3D shapes)");
     shape_cmd->add_option("--vtp", shape_vtp, "ParaView surface (.vtp)");
 
+    PlanRequest plan;
+    std::string plan_summary;
+    CLI::App* plan_cmd = app.add_subcommand(
+        "plan", "Plan a case's premeshed steps: evaluate every step's component placement "
+                "(canard deflection, relative pitch angle), group steps with identical "
+                "placements into unique meshes, and write a make fragment naming the meshes, "
+                "the step -> mesh map and the operators the consecutive pairs need (the "
+                "wrap-around pair included for a periodic motion), plus a summary");
+    plan_cmd->add_option("case", plan.case_file, "Case file")->required()->check(CLI::ExistingFile);
+    plan_cmd->add_option("-o,--output", plan.output, "Make fragment to write (out/steps.mk)")
+        ->required();
+    plan_cmd->add_option("--summary", plan_summary,
+                         "Summary to write (default: plan.txt beside the fragment)");
+
     auto optional_path = [](const std::string& s) -> std::optional<std::filesystem::path> {
         if (s.empty()) return std::nullopt;
         return s;
@@ -94,6 +115,11 @@ int main(int argc, char** argv) {
             check.output = optional_path(check_output);
             check.vtp = optional_path(check_vtp);
             run_check(check);
+            return exit_ok;
+        }
+        if (*plan_cmd) {
+            plan.summary = optional_path(plan_summary);
+            run_plan(plan);
             return exit_ok;
         }
         if (*shape_cmd) {
@@ -113,6 +139,7 @@ int main(int argc, char** argv) {
         if (mesh_output.empty()) throw InputError("give the mesh file to write with -o");
         mesh_request.output = mesh_output;
         if (!vtk_output.empty()) mesh_request.vtk = vtk_output;
+        mesh_request.base = optional_path(base_mesh);
         run_mesh(mesh_request);
         return exit_ok;
     });

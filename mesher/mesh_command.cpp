@@ -5,6 +5,7 @@
 #include "common/mesh/grid.hpp"
 #include "mesher/build_mesh.hpp"
 #include "mesher/case_geometry.hpp"
+#include "mesher/step_output.hpp"
 
 #include <spdlog/spdlog.h>
 
@@ -44,10 +45,14 @@ template <int Dim> void mesh_at_step(const Case& c, const MeshRequest& request) 
         build_cut_cell_mesh(c, placed.surface, MeshOptions{request.multigrid_levels}, summary);
     mesh.step = request.step;
     mesh.time_s = placed.time_s;
-    write_mesh(request.output, mesh);
+    const StepOutputSummary stored = write_step_output(request.output, mesh, request.base);
     log_mesh_summary(summary);
-    spdlog::info("wrote {} ({} control volumes, {} faces, {} wall pieces)", request.output.string(),
-                 mesh.cell_count(), mesh.face_count(), mesh.wall_count());
+    spdlog::info("wrote {} ({} control volumes, {} faces, {} wall pieces; {} bytes)",
+                 request.output.string(), mesh.cell_count(), mesh.face_count(), mesh.wall_count(),
+                 stored.bytes);
+    if (stored.difference)
+        spdlog::info("  stored as its difference from {}: {} literal rows, content id {:016x}",
+                     request.base->string(), stored.literal_rows, stored.content_id);
     if (request.vtk) {
         write_cells_vtu(*request.vtk, mesh);
         std::filesystem::path surface = *request.vtk;

@@ -1,7 +1,8 @@
 #pragma once
 /// \file
-/// `mesher CASE.toml [--step N] -o MESH [--vtk CELLS.vtu]`: the case's cut-cell mesh at a
-/// step, written atomically, with a summary; optionally the cells for ParaView (.vtu: cut
+/// `mesher CASE.toml [--step N] [--base BASE.cwm] -o MESH [--vtk CELLS.vtu]`: the case's
+/// cut-cell mesh at a step, written atomically (whole, or as its difference from a base mesh:
+/// step_output.hpp), with a summary; optionally the cells for ParaView (.vtu: cut
 /// flag, volume fraction, level, component, region) and the wetted surface beside it (.vtp).
 
 #include <cstdint>
@@ -15,7 +16,9 @@ struct MeshRequest {
     std::int64_t step = 0;
     std::filesystem::path output;
     std::optional<std::filesystem::path> vtk; ///< cells; the surface goes to <stem>_surface.vtp
-    int multigrid_levels = 6;
+    int multigrid_levels = 4;
+    /// Store the step as its difference from this (full) base mesh (step_output.hpp).
+    std::optional<std::filesystem::path> base;
 };
 
 void run_mesh(const MeshRequest& request);

@@ -1,9 +1,7 @@
 // remap MESH_N MESH_N+1 -o OPERATOR: the interpolation operator I_n^{n+1} between two step
-// meshes. Thin shell over the remap library.
+// meshes (docs/remap.md). Thin shell over the remap library.
 #include "common/cli/program.hpp"
-#include "remap/remap_inputs.hpp"
-
-#include <spdlog/spdlog.h>
+#include "remap/remap_command.hpp"
 
 int main(int argc, char** argv) {
     using namespace cartwheel;
@@ -25,10 +23,9 @@ int main(int argc, char** argv) {
                  "report its conservation defect (default: conservative redistribution)");
     add_common_options(app, common);
     return run_program("remap", app, argc, argv, common, [&]() -> int {
-        const RemapInputs inputs = validate_remap_inputs(from, to);
-        spdlog::info("inputs valid: two {}D meshes", inputs.dimension);
-        throw NotBuiltYet("the operator builder (premeshed motion) is not implemented yet; no "
-                          "operator was written to " +
-                          output);
+        RemapOptions options;
+        options.swept = paper_swept ? SweptCellTreatment::paper : SweptCellTreatment::conservative;
+        run_remap(from, to, output, options);
+        return exit_ok;
     });
 }

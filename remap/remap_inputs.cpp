@@ -1,28 +1,38 @@
 #include "remap/remap_inputs.hpp"
 
 #include "common/core/error.hpp"
-#include "common/io/container.hpp"
-#include "common/mesh/cartesian_mesh.hpp"
+#include "common/mesh/mesh_difference.hpp"
+#include "remap/weights/matching.hpp"
 
 #include <fmt/format.h>
 
+#include <utility>
+
 namespace cartwheel {
 
-RemapInputs validate_remap_inputs(const std::filesystem::path& from,
-                                  const std::filesystem::path& to) {
-    const ContainerReader a(from, ContainerKind::mesh);
-    const ContainerReader b(to, ContainerKind::mesh);
-    if (a.dimension() != b.dimension())
-        throw InputError(fmt::format("{} is {}D but {} is {}D", from.string(), a.dimension(),
-                                     to.string(), b.dimension()));
-    // Full structural reads: checksums of every section and the mesh invariants.
-    for (const auto& path : {from, to}) {
-        if (a.dimension() == 3)
-            (void)read_mesh<3>(path);
-        else
-            (void)read_mesh<2>(path);
-    }
-    return {a.dimension(), a.content_id(), b.content_id()};
+RemapInputs read_remap_inputs(const std::filesystem::path& from, const std::filesystem::path& to) {
+    // Either file may be a full mesh or a step stored as its difference from a base.
+    const int a = step_mesh_dimension(from);
+    const int b = step_mesh_dimension(to);
+    if (a != b)
+        throw InputError(fmt::format("{} is {}D but {} is {}D", from.string(), a, to.string(), b));
+    return {a, read_step_mesh_content_id(from), read_step_mesh_content_id(to)};
 }
+
+template <int Dim>
+MeshPair<Dim> read_mesh_pair(const std::filesystem::path& from, const std::filesystem::path& to) {
+    const RemapInputs ids = read_remap_inputs(from, to);
+    StepMesh<Dim> a = read_step_mesh<Dim>(from);
+    StepMesh<Dim> b = read_step_mesh<Dim>(to);
+    MeshPair<Dim> pair{std::move(a.mesh), std::move(b.mesh), ids};
+    if (!same_grid(pair.from, pair.to))
+        throw InputError(fmt::format("{} and {} are meshes of different domains (root box or "
+                                     "root cells differ)",
+                                     from.string(), to.string()));
+    return pair;
+}
+
+template MeshPair<2> read_mesh_pair(const std::filesystem::path&, const std::filesystem::path&);
+template MeshPair<3> read_mesh_pair(const std::filesystem::path&, const std::filesystem::path&);
 
 } // namespace cartwheel

@@ -1,7 +1,8 @@
 #pragma once
 /// \file
-/// Validation of remap's inputs: the two step meshes an operator I_n^{n+1} maps between.
-/// (The operator builder itself comes with the premeshed-motion work.)
+/// remap's inputs: the two step meshes an operator I_n^{n+1} maps between, read and checked.
+
+#include "common/mesh/cartesian_mesh.hpp"
 
 #include <cstdint>
 #include <filesystem>
@@ -14,10 +15,21 @@ struct RemapInputs {
     std::uint64_t to_id = 0;   ///< content id of mesh n+1
 };
 
-/// Reads both files as cartwheel meshes (magic, version, kind, checksums of every section,
-/// structural invariants) and checks they have the same dimension. Throws InputError with a
-/// one-line reason.
-RemapInputs validate_remap_inputs(const std::filesystem::path& from,
-                                  const std::filesystem::path& to);
+/// Opens both files as cartwheel meshes (magic, version, kind, header checksums) and checks
+/// they have the same dimension. Throws InputError with a one-line reason.
+RemapInputs read_remap_inputs(const std::filesystem::path& from, const std::filesystem::path& to);
+
+/// The two meshes, read in full (checksums of every section, structural invariants), and
+/// their content ids.
+template <int Dim> struct MeshPair {
+    CartesianMesh<Dim> from;
+    CartesianMesh<Dim> to;
+    RemapInputs ids;
+};
+
+/// Reads both meshes (Dim from read_remap_inputs) and checks they share root box and root
+/// cells. Throws InputError with a one-line reason naming the files.
+template <int Dim>
+MeshPair<Dim> read_mesh_pair(const std::filesystem::path& from, const std::filesystem::path& to);
 
 } // namespace cartwheel

@@ -48,9 +48,9 @@ int main(int argc, char** argv) {
         options.max_cycles = cycles;
         options.multigrid_levels = multigrid_levels;
         options.mesh_id = inputs.mesh_id;
-        const SteadyReport report = inputs.mesh3
-                                        ? solve_steady<3>(inputs.c, std::move(*inputs.mesh3), options)
-                                        : solve_steady<2>(inputs.c, std::move(*inputs.mesh2), options);
+        const SteadyReport report =
+            inputs.mesh3 ? solve_steady<3>(inputs.c, std::move(*inputs.mesh3), options)
+                         : solve_steady<2>(inputs.c, std::move(*inputs.mesh2), options);
         std::vector<std::string> loads;
         for (std::size_t i = 0; i < report.coefficients.size(); ++i)
             loads.push_back(

@@ -2,6 +2,7 @@
 
 #include "common/core/error.hpp"
 #include "common/io/container.hpp"
+#include "common/mesh/mesh_content_id.hpp"
 
 #include <cmath>
 
@@ -90,16 +91,22 @@ template <int Dim> std::string check_mesh(const CartesianMesh<Dim>& m) {
     return {};
 }
 
-template <int Dim>
-std::uint64_t write_mesh(const std::filesystem::path& path, const CartesianMesh<Dim>& m) {
-    if (const std::string problem = check_mesh(m); !problem.empty())
-        throw std::invalid_argument("write_mesh: " + problem);
-    ContainerWriter w(ContainerKind::mesh, Dim);
+template <int Dim> MeshSections<Dim>::MeshSections(const CartesianMesh<Dim>& m)
+    : m_mesh(m), m_box{m.lo, m.hi}, m_names(component_names_text(m.components)) {
+    for (const Component& c : m.components) m_tags.push_back(c.tag);
+    // The container stores trivially copyable elements only: surface vertices as plain arrays.
+    m_surface_vertices.resize(m.wetted_surface.vertices.size());
+    for (std::size_t i = 0; i < m_surface_vertices.size(); ++i)
+        for (int a = 0; a < Dim; ++a)
+            m_surface_vertices[i][static_cast<std::size_t>(a)] = m.wetted_surface.vertices[i][a];
+}
+
+template <int Dim> template <class Sink> void MeshSections<Dim>::add(Sink& w) const {
+    const CartesianMesh<Dim>& m = m_mesh;
     w.set_metadata("case", m.case_name);
     w.set_metadata("step", std::to_string(m.step));
     w.set_metadata("time_s", fmt::format("{}", m.time_s));
-    const std::array<Coords<Dim>, 2> box{m.lo, m.hi};
-    w.add_array("grid.box", std::span<const Coords<Dim>>(box));
+    w.add_array("grid.box", std::span<const Coords<Dim>>(m_box));
     w.add_array("grid.root_cells", std::span<const std::int32_t>(m.root_cells));
     w.add_array("cell.morton", m.morton);
     w.add_array("cell.level", m.level);
@@ -115,33 +122,40 @@ std::uint64_t write_mesh(const std::filesystem::path& path, const CartesianMesh<
     w.add_array("wall.component", m.wall_component);
     w.add_array("wall.area", m.wall_area);
     w.add_array("wall.centroid", m.wall_centroid);
-    std::vector<std::int32_t> tags;
-    for (const Component& c : m.components) tags.push_back(c.tag);
-    const std::string names = component_names_text(m.components);
-    w.add_array("component.tag", tags);
-    w.add_bytes("component.names", std::as_bytes(std::span(names.data(), names.size())));
-    // The wetted surface (its components are the mesh's). Vertices as plain arrays: the
-    // container stores trivially copyable elements only.
-    std::vector<Coords<Dim>> surface_vertices(m.wetted_surface.vertices.size());
-    for (std::size_t i = 0; i < surface_vertices.size(); ++i)
-        for (int a = 0; a < Dim; ++a)
-            surface_vertices[i][static_cast<std::size_t>(a)] = m.wetted_surface.vertices[i][a];
-    w.add_array("surface.vertices", surface_vertices);
+    w.add_array("component.tag", m_tags);
+    w.add_bytes("component.names", std::as_bytes(std::span(m_names.data(), m_names.size())));
+    // The wetted surface (its components are the mesh's).
+    w.add_array("surface.vertices", m_surface_vertices);
     w.add_array("surface.facets", m.wetted_surface.facets);
     w.add_array("surface.component", m.wetted_surface.facet_component);
     for (std::size_t k = 0; k < m.parent.size(); ++k) {
         w.add_array(fmt::format("mg.{}.parent", k + 1), m.parent[k]);
         w.add_array(fmt::format("mg.{}.volume", k + 1), m.coarse_volume[k]);
     }
+}
+
+template <int Dim> void MeshSections<Dim>::add_to(ContainerWriter& writer) const { add(writer); }
+template <int Dim> void MeshSections<Dim>::add_to(ContentIdBuilder& builder) const { add(builder); }
+
+template <int Dim>
+std::uint64_t write_mesh(const std::filesystem::path& path, const CartesianMesh<Dim>& m) {
+    if (const std::string problem = check_mesh(m); !problem.empty())
+        throw std::invalid_argument("write_mesh: " + problem);
+    ContainerWriter w(ContainerKind::mesh, Dim);
+    const MeshSections<Dim> sections(m);
+    sections.add_to(w);
     return w.write(path);
 }
 
-template <int Dim> CartesianMesh<Dim> read_mesh(const std::filesystem::path& path) {
-    const ContainerReader r(path, ContainerKind::mesh, Dim);
+namespace {
+
+/// read_mesh_sections from a ContainerReader or a SectionMap (same calls).
+template <int Dim, class Source> CartesianMesh<Dim> read_sections(const Source& r) {
+    const std::filesystem::path& path = r.path();
     CartesianMesh<Dim> m;
     m.case_name = r.metadata("case");
-    const auto box = r.array<Coords<Dim>>("grid.box");
-    const auto roots = r.array<std::int32_t>("grid.root_cells");
+    const auto box = r.template array<Coords<Dim>>("grid.box");
+    const auto roots = r.template array<std::int32_t>("grid.root_cells");
     if (box.size() != 2 || roots.size() != static_cast<std::size_t>(Dim))
         throw InputError(fmt::format("{}: invalid grid section", path.string()));
     m.lo = box[0];
@@ -153,21 +167,21 @@ template <int Dim> CartesianMesh<Dim> read_mesh(const std::filesystem::path& pat
     } catch (const std::exception&) {
         throw InputError(fmt::format("{}: missing or invalid step/time metadata", path.string()));
     }
-    m.morton = r.array<std::uint64_t>("cell.morton");
-    m.level = r.array<std::uint8_t>("cell.level");
-    m.region = r.array<std::uint8_t>("cell.region");
-    m.flags = r.array<std::uint8_t>("cell.flags");
-    m.volume = r.array<double>("cell.volume");
-    m.centroid = r.array<Coords<Dim>>("cell.centroid");
-    m.face_cells = r.array<std::array<std::int32_t, 2>>("face.cells");
-    m.face_axis = r.array<std::uint8_t>("face.axis");
-    m.face_area = r.array<double>("face.area");
-    m.face_centroid = r.array<Coords<Dim>>("face.centroid");
-    m.wall_cell = r.array<std::int32_t>("wall.cell");
-    m.wall_component = r.array<std::int32_t>("wall.component");
-    m.wall_area = r.array<Coords<Dim>>("wall.area");
-    m.wall_centroid = r.array<Coords<Dim>>("wall.centroid");
-    const auto tags = r.array<std::int32_t>("component.tag");
+    m.morton = r.template array<std::uint64_t>("cell.morton");
+    m.level = r.template array<std::uint8_t>("cell.level");
+    m.region = r.template array<std::uint8_t>("cell.region");
+    m.flags = r.template array<std::uint8_t>("cell.flags");
+    m.volume = r.template array<double>("cell.volume");
+    m.centroid = r.template array<Coords<Dim>>("cell.centroid");
+    m.face_cells = r.template array<std::array<std::int32_t, 2>>("face.cells");
+    m.face_axis = r.template array<std::uint8_t>("face.axis");
+    m.face_area = r.template array<double>("face.area");
+    m.face_centroid = r.template array<Coords<Dim>>("face.centroid");
+    m.wall_cell = r.template array<std::int32_t>("wall.cell");
+    m.wall_component = r.template array<std::int32_t>("wall.component");
+    m.wall_area = r.template array<Coords<Dim>>("wall.area");
+    m.wall_centroid = r.template array<Coords<Dim>>("wall.centroid");
+    const auto tags = r.template array<std::int32_t>("component.tag");
     const auto raw = r.bytes("component.names");
     std::string names(reinterpret_cast<const char*>(raw.data()), raw.size());
     std::size_t start = 0;
@@ -185,24 +199,45 @@ template <int Dim> CartesianMesh<Dim> read_mesh(const std::filesystem::path& pat
         throw InputError(fmt::format("{}: incomplete wetted-surface sections", path.string()));
     if (has_surface) {
         Surface<Dim>& s = m.wetted_surface;
-        for (const Coords<Dim>& x : r.array<Coords<Dim>>("surface.vertices")) {
+        for (const Coords<Dim>& x : r.template array<Coords<Dim>>("surface.vertices")) {
             Vec<Dim> v;
             for (int a = 0; a < Dim; ++a) v[a] = x[static_cast<std::size_t>(a)];
             s.vertices.push_back(v);
         }
-        s.facets = r.array<typename Surface<Dim>::Facet>("surface.facets");
-        s.facet_component = r.array<std::int32_t>("surface.component");
+        s.facets = r.template array<typename Surface<Dim>::Facet>("surface.facets");
+        s.facet_component = r.template array<std::int32_t>("surface.component");
     }
     m.wetted_surface.components = m.components;
     for (std::size_t k = 1; r.has(fmt::format("mg.{}.parent", k)); ++k) {
-        m.parent.push_back(r.array<std::int32_t>(fmt::format("mg.{}.parent", k)));
-        m.coarse_volume.push_back(r.array<double>(fmt::format("mg.{}.volume", k)));
+        m.parent.push_back(r.template array<std::int32_t>(fmt::format("mg.{}.parent", k)));
+        m.coarse_volume.push_back(r.template array<double>(fmt::format("mg.{}.volume", k)));
     }
+    return m;
+}
+
+} // namespace
+
+template <int Dim> CartesianMesh<Dim> read_mesh_sections(const ContainerReader& reader) {
+    return read_sections<Dim>(reader);
+}
+template <int Dim> CartesianMesh<Dim> read_mesh_sections(const SectionMap& sections) {
+    return read_sections<Dim>(sections);
+}
+
+template <int Dim> CartesianMesh<Dim> read_mesh(const std::filesystem::path& path) {
+    const ContainerReader r(path, ContainerKind::mesh, Dim);
+    CartesianMesh<Dim> m = read_mesh_sections<Dim>(r);
     if (const std::string problem = check_mesh(m); !problem.empty())
         throw InputError(fmt::format("{}: inconsistent mesh: {}", path.string(), problem));
     return m;
 }
 
+template class MeshSections<2>;
+template class MeshSections<3>;
+template CartesianMesh<2> read_mesh_sections(const ContainerReader&);
+template CartesianMesh<3> read_mesh_sections(const ContainerReader&);
+template CartesianMesh<2> read_mesh_sections(const SectionMap&);
+template CartesianMesh<3> read_mesh_sections(const SectionMap&);
 template std::string check_mesh(const CartesianMesh<2>&);
 template std::string check_mesh(const CartesianMesh<3>&);
 template std::uint64_t write_mesh(const std::filesystem::path&, const CartesianMesh<2>&);

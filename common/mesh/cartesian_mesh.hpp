@@ -87,6 +87,42 @@ template <int Dim> struct CartesianMesh {
     std::size_t wall_count() const { return wall_area.size(); }
 };
 
+class ContainerWriter;
+class ContainerReader;
+class ContentIdBuilder;
+class SectionMap;
+
+/// The container sections of a mesh exactly as write_mesh lays them out (names, element types,
+/// order, metadata): views into `mesh` plus the few arrays converted for storage, owned here.
+/// Used by write_mesh, by containers that embed a mesh's arrays (mesh differences,
+/// common/mesh/mesh_difference.hpp) and to compute a mesh's content id without writing it
+/// (mesh_content_id, common/mesh/mesh_content_id.hpp). Keep the mesh and this object alive
+/// until the writer has written; the mesh is not checked here.
+template <int Dim> class MeshSections {
+  public:
+    explicit MeshSections(const CartesianMesh<Dim>& mesh);
+    MeshSections(const MeshSections&) = delete;
+    MeshSections& operator=(const MeshSections&) = delete;
+
+    void add_to(ContainerWriter& writer) const;
+    void add_to(ContentIdBuilder& builder) const;
+
+  private:
+    template <class Sink> void add(Sink& sink) const;
+    const CartesianMesh<Dim>& m_mesh;
+    std::array<Coords<Dim>, 2> m_box;
+    std::vector<std::int32_t> m_tags;
+    std::string m_names;
+    std::vector<Coords<Dim>> m_surface_vertices;
+};
+
+/// Reads the sections MeshSections writes from an open container of any kind, checksums
+/// verified, without check_mesh (a mesh difference stores rows that are no mesh on their
+/// own). Throws InputError naming the file for missing or malformed sections.
+template <int Dim> CartesianMesh<Dim> read_mesh_sections(const ContainerReader& reader);
+/// The same from sections held in memory (common/mesh/mesh_content_id.hpp).
+template <int Dim> CartesianMesh<Dim> read_mesh_sections(const SectionMap& sections);
+
 /// Writes `mesh` atomically as a container of kind mesh; returns its content id.
 /// Throws std::invalid_argument if the arrays are inconsistent (see check_mesh).
 template <int Dim>

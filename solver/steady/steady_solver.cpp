@@ -263,6 +263,13 @@ template <int Dim> SteadyReport solve_steady_on(const Case& c, const CartesianMe
                           w, fmt::join(levels[0].centroid[w], ", "),
                           int{levels[0].refinement_level[w]}, levels[0].volume[w],
                           std::abs(mg.residual(0)[w][0]) / levels[0].volume[w]);
+            // The volume-weighted L2 norm of res_rho, which small cut cells barely move.
+            double weighted = 0.0, volume = 0.0;
+            for (std::size_t i = 0; i < levels[0].cell_count(); ++i) {
+                weighted += mg.residual(0)[i][0] * mg.residual(0)[i][0] / levels[0].volume[i];
+                volume += levels[0].volume[i];
+            }
+            spdlog::debug("  volume-weighted res_rho {:.3e}", std::sqrt(weighted / volume));
         }
         if (writing && cycle % 25 == 0) {
             history.flush();

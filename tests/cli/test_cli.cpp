@@ -258,7 +258,7 @@ TEST(Cli, SolverRefusesCaseWithoutFreestream) {
     EXPECT_THAT(mesh_as_restart.err, HasSubstr("restart"));
 }
 
-TEST(Cli, RemapRefusesTruncatedAndForeignFiles) {
+TEST(Cli, RemapRefusesTruncatedAndForeignFilesAndWritesAnOperator) {
     const fs::path dir = test::scratch_dir("cli_remap");
     write_one_cell_mesh(dir / "a.cwm", "sphere");
     fs::copy_file(dir / "a.cwm", dir / "b.cwm");
@@ -280,7 +280,8 @@ TEST(Cli, RemapRefusesTruncatedAndForeignFiles) {
     Outcome valid =
         run("remap",
             (dir / "a.cwm").string() + " " + (dir / "c.cwm").string() + " -o " + op.string(), dir);
-    EXPECT_EQ(valid.status, 3) << valid.err;
-    EXPECT_THAT(valid.err, HasSubstr("not built yet"));
-    EXPECT_FALSE(fs::exists(op));
+    // Two valid meshes of the same grid: the operator is written (identical meshes: the
+    // identity, stored without a matrix).
+    EXPECT_EQ(valid.status, 0) << valid.err;
+    EXPECT_TRUE(fs::exists(op));
 }

@@ -43,7 +43,9 @@ TEST(VtkOutput, BoxCellsShareCornersAndReadBack) {
     const std::vector<std::array<double, 2>> lo = {{0.0, 0.0}, {1.0, 0.0}, {1.0, 0.5}};
     const std::vector<std::array<double, 2>> hi = {{1.0, 1.0}, {1.5, 0.5}, {1.5, 1.0}};
     const auto path = test::scratch_dir("vtk_cells") / "cells.vtu";
-    write_box_cells_vtu<2>(path, lo, hi, {{"level", {0.0, 1.0, 1.0}}});
+    std::vector<CellField> fields = {{"level", {0.0, 1.0, 1.0}}};
+    write_box_cells_vtu<2>(path, lo, hi, fields);
+    EXPECT_EQ(fields[0].values, (std::vector<double>{0.0, 1.0, 1.0})) << "lent, not changed";
     vtkNew<vtkXMLUnstructuredGridReader> reader;
     reader->SetFileName(path.c_str());
     reader->Update();

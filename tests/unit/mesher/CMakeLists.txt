@@ -1,6 +1,8 @@
 # unit tests of the mesher: its stage library here, its pieces in the subfolders
 cartwheel_add_test(NAME test_mesher SOURCES test_agglomerate.cpp test_case_geometry.cpp LABELS unit
                    LIBRARIES cartwheel::mesher)
+cartwheel_add_test(NAME test_step_plan SOURCES test_step_plan.cpp LABELS unit
+                   LIBRARIES cartwheel::mesher)
 cartwheel_add_test(NAME test_build_mesh SOURCES test_build_mesh.cpp LABELS unit verification
                    LIBRARIES cartwheel::mesher ${VTK_LIBRARIES})
 # The full-size checks of the same binary (DISABLED_ in a normal run).

@@ -317,7 +317,7 @@ radius = 0.5
 subdivisions = 2
 )");
     const auto dir = c.info.folder;
-    run_mesh({c.info.file, 0, dir / "mesh.cwm", dir / "cells.vtu", 3});
+    run_mesh({c.info.file, 0, dir / "mesh.cwm", dir / "cells.vtu", 3, std::nullopt});
     const CartesianMesh<3> m = read_mesh<3>(dir / "mesh.cwm");
     EXPECT_EQ(m.case_name, "mesh_command");
     vtkNew<vtkXMLUnstructuredGridReader> reader;

@@ -1,0 +1,112 @@
+# The premeshed-motion pipeline, shared by every case with moving components. A case's
+# Makefile sets what differs (at least nothing: CASE, OUT and BIN have defaults) and includes
+# this file:
+#
+#     include ../pipeline.mk
+#
+# make -C cases/NAME -jN
+#   1. out/steps.mk, out/plan.txt   `mesher plan`: every step's placement, the unique meshes,
+#                                   the step -> mesh map, the operators (remade from the case
+#                                   file; GNU make re-reads an included makefile it remade)
+#   2. out/meshes/step_NNNN.cwm     one per unique mesh, built at its first step
+#   3. out/operators/op_A_B.cwo     one per distinct pair of consecutive meshes (the
+#                                   wrap-around pair of a periodic motion included)
+#   4. out/summary.txt              steps, unique meshes, bytes per step, operator non-zeros,
+#                                   swept cells per step; printed when it is (re)made
+#   (5. the solve joins here when the solver lands.)
+#
+# Every product is one target with its true prerequisites (the case file, the surface files it
+# names, the executable that makes it, and the meshes an operator maps between), and is
+# written to a temporary file and renamed (the executables do it; the recipes here write
+# .NAME.tmp and mv), so a make killed at any moment leaves no partial file that looks up to
+# date. Logs go to out/logs/ (printed when a command fails).
+#
+# Cores. Each process runs TBB with --threads T, T = cores / N for make -jN (at least 1;
+# N from MAKEFLAGS, which make sets inside recipes), so that N x T <= cores: -j1 gives one
+# process all cores, -j2 on 2 cores gives two single-threaded processes. `make -j` (no limit)
+# gives T = 1. THREADS=T overrides it; CORES=C overrides the core count (nproc).
+#
+# Variables: BIN (the executables' folder), MESHER, REMAP (another remap, e.g. a stand-in
+# script for testing the rules), CASE, OUT, THREADS, CORES, DIFFERENCES=yes|no (default yes:
+# every mesh but the base, PLAN_BASE, is stored as its difference from it, mesher --base; remap
+# and the solver read either form; no: every mesh stored whole).
+
+BIN         ?= ../../build/bin
+MESHER      ?= $(BIN)/mesher
+REMAP       ?= $(BIN)/remap
+CASE        ?= case.toml
+OUT         ?= out
+DIFFERENCES ?= yes
+CORES       ?= $(shell nproc 2>/dev/null || echo 1)
+
+# make's job count: from MAKEFLAGS as make sets it for recipes (-jN; a bare -j is unlimited: 0).
+make_jobs = $(if $(filter -j,$(MAKEFLAGS)),0,$(or $(lastword $(patsubst -j%,%,$(filter -j%,$(MAKEFLAGS)))),1))
+threads = $(or $(THREADS),$(if $(filter 0,$(make_jobs)),1,$(shell j=$(make_jobs); t=$$(( $(CORES) / j )); [ $$t -ge 1 ] || t=1; echo $$t)))
+
+PIPELINE_DIR := $(dir $(lastword $(MAKEFILE_LIST)))
+SUMMARY_SCRIPT := $(PIPELINE_DIR)pipeline-summary.sh
+
+.DELETE_ON_ERROR:
+.SECONDEXPANSION:
+.PHONY: all plan meshes operators summary clean
+
+all: $(OUT)/summary.txt
+
+# 1. The plan.
+$(OUT)/steps.mk $(OUT)/plan.txt &: $(CASE) $(MESHER)
+	@mkdir -p $(OUT)
+	$(MESHER) -q plan $(CASE) -o $(OUT)/steps.mk --summary $(OUT)/plan.txt
+
+ifeq ($(filter clean,$(MAKECMDGOALS)),)
+include $(OUT)/steps.mk
+# How meshes are stored (DIFFERENCES), kept in a file rewritten only when it changes: switching
+# DIFFERENCES rebuilds the meshes.
+$(shell mkdir -p $(OUT) && { [ "$$(cat $(OUT)/storage 2>/dev/null)" = "differences=$(DIFFERENCES)" ] || echo "differences=$(DIFFERENCES)" >$(OUT)/storage; })
+endif
+
+MESH_FILES     := $(PLAN_MESHES:%=$(OUT)/meshes/%.cwm)
+OPERATOR_FILES := $(PLAN_OPERATORS:%=$(OUT)/operators/%.cwo)
+BASE_FILE      := $(OUT)/meshes/$(PLAN_BASE).cwm
+
+plan: $(OUT)/steps.mk
+meshes: $(MESH_FILES)
+operators: $(OPERATOR_FILES)
+
+# 2. The meshes. With DIFFERENCES=yes every mesh but the base is stored as its difference from
+# the base, and so depends on it.
+ifeq ($(DIFFERENCES),yes)
+$(filter-out $(BASE_FILE),$(MESH_FILES)): $(BASE_FILE)
+base_option = $(if $(filter $(PLAN_BASE),$*),,--base $(BASE_FILE))
+endif
+
+$(MESH_FILES): $(OUT)/meshes/%.cwm: $(CASE) $(MESHER) $(PLAN_INPUTS) $(OUT)/storage
+	@mkdir -p $(OUT)/meshes $(OUT)/logs
+	@$(MESHER) --threads $(threads) $(CASE) --step $(PLAN_MESH_STEP.$*) -o $@ $(base_option) \
+	    >$(OUT)/logs/$*.log 2>&1 || { tail -n 5 $(OUT)/logs/$*.log >&2; exit 1; }
+	@echo "[$$(ls $(OUT)/meshes | grep -c '^step_.*\.cwm$$')/$(PLAN_UNIQUE_MESHES)] meshes: $@ (step $(PLAN_MESH_STEP.$*), serves $(PLAN_MESH_USES.$*) of $(PLAN_STEPS) steps; $(threads) threads)"
+
+# 3. The operators, each between the two meshes it maps.
+$(OPERATOR_FILES): $(OUT)/operators/%.cwo: $$(OUT)/meshes/$$(PLAN_OPERATOR_FROM.$$*).cwm \
+                                           $$(OUT)/meshes/$$(PLAN_OPERATOR_TO.$$*).cwm $(REMAP)
+	@mkdir -p $(OUT)/operators $(OUT)/logs
+	@$(REMAP) --threads $(threads) $(word 1,$^) $(word 2,$^) -o $@ >$(OUT)/logs/$*.log 2>&1 || { \
+	    s=$$?; tail -n 5 $(OUT)/logs/$*.log >&2; \
+	    [ $$s -ne 3 ] || echo "$(REMAP) is not built yet: 'make meshes' builds the meshes alone" >&2; \
+	    exit $$s; }
+	@echo "[$$(ls $(OUT)/operators | grep -c '\.cwo$$')/$(PLAN_OPERATOR_COUNT)] operators: $@"
+
+# 4. The summary: written whole (temporary + rename), printed when made; `make summary`
+# prints it again.
+$(OUT)/summary.txt: $(OUT)/steps.mk $(MESH_FILES) $(OPERATOR_FILES) $(SUMMARY_SCRIPT)
+	@sh $(SUMMARY_SCRIPT) $(OUT) $(PLAN_STEPS) $(PLAN_PAIRS) $(PLAN_UNIQUE_MESHES) \
+	    $(PLAN_OPERATOR_COUNT) >$(OUT)/.summary.txt.tmp && mv $(OUT)/.summary.txt.tmp $@
+	$(if $(filter summary,$(MAKECMDGOALS)),,@cat $@)
+
+summary: $(OUT)/summary.txt
+	@cat $<
+
+$(MESHER) $(REMAP):
+	@echo "$@ is missing: build first (./setup.sh or cmake --build build)" >&2; exit 1
+
+clean:
+	rm -rf $(OUT)
