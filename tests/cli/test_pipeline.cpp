@@ -5,11 +5,15 @@
 // rules run with a stand-in script (make REMAP=...) while remap is not built; the test with
 // the real remap is skipped, saying so, while it exits 3.
 #include "common/casefile/case.hpp"
+#include "common/core/error.hpp"
 #include "common/mesh/cartesian_mesh.hpp"
 #include "common/mesh/mesh_difference.hpp"
+#include "remap/operator/remap_operator.hpp"
 #include "tests/support/test_paths.hpp"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <fstream>
@@ -337,4 +341,37 @@ TEST(Pipeline, RealRemapBuildsEveryOperator) {
     ASSERT_EQ(all.status, 0) << all.out;
     expect_products_whole<3>(dir);
     EXPECT_EQ(sh(make_in(dir, "-q")).status, 0);
+
+    // Every operator of the revolution, the wrap-around pair included, keeps the totals of a
+    // non-uniform state to round-off (default, conservative swept-cell treatment), and is
+    // refused for the meshes the other way round.
+    const fs::path plan = dir / "out/steps.mk";
+    double worst = 0.0;
+    std::size_t operators = 0;
+    for (const std::string& k : make_words(plan, "PLAN_OPERATORS")) {
+        const auto mesh = [&](const std::string& side) {
+            return read_step_mesh<3>(
+                dir / "out/meshes" /
+                (make_words(plan, "PLAN_OPERATOR_" + side + "." + k).at(0) + ".cwm"));
+        };
+        const StepMesh<3> a = mesh("FROM");
+        const StepMesh<3> b = mesh("TO");
+        const fs::path file = dir / "out/operators" / (k + ".cwo");
+        const RemapOperator remap = read_remap_operator(file, a.content_id, b.content_id);
+        EXPECT_THROW((void)read_remap_operator(file, b.content_id, a.content_id), InputError);
+        constexpr int vars = 5;
+        std::vector<double> q(vars * a.mesh.cell_count());
+        for (std::size_t i = 0; i < a.mesh.cell_count(); ++i) {
+            const auto& x = a.mesh.centroid[i];
+            for (int v = 0; v < vars; ++v)
+                q[vars * i + static_cast<std::size_t>(v)] =
+                    1.0 + 0.1 * (v + 1) * x[0] + 0.05 * x[1] * x[2] + 0.01 * v * x[1];
+        }
+        for (const double d : conservation_defect(remap, a.mesh.volume, b.mesh.volume, q, vars))
+            worst = std::max(worst, std::abs(d));
+        ++operators;
+    }
+    EXPECT_GT(operators, 2u);
+    EXPECT_LT(worst, 1e-12) << "largest relative defect of a total over " << operators
+                            << " operators";
 }

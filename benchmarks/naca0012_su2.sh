@@ -1,0 +1,111 @@
+#!/usr/bin/env bash
+# cartwheel against the open peer (issue: SU2 8.1, implicit JST with 3 multigrid levels, on its
+# 5233-point NACA 0012 tutorial mesh at M 0.8, alpha 1.25 deg, measured on this machine: 8
+# orders in 150 iterations, 6.6 s on one core and 3.9 s on two, CL 0.3285, CD 0.0215; the
+# target is a CL at least as close to 0.35 with the residual down 6 orders, mesh generation
+# included, in under a fifth of SU2's time: 1.3 s on one core, 0.8 s on two).
+# Runs mesher + solver on the case of tests/unit/solver/test_multigrid.cpp (about 5.5k cells,
+# wall cells of 1/128 chord) REPEAT times per thread count (default 3), prints the medians and
+# writes BUILD/benchmarks/naca0012_su2.csv (benchmark,case,metric,value,unit,threads,cells).
+#   [CARTWHEEL_BUILD_DIR=DIR] benchmarks/naca0012_su2.sh [REPEAT]
+set -euo pipefail
+top=$(cd "$(dirname "$0")/.." && pwd)
+build=${CARTWHEEL_BUILD_DIR:-$top/build}
+mesher=$build/bin/mesher
+solver=$build/bin/solver
+for exe in "$mesher" "$solver"; do [ -x "$exe" ] || { echo "build first: $exe is missing" >&2; exit 1; }; done
+repeat=${1:-3}
+work=$build/benchmarks/naca0012_su2
+mkdir -p "$work"
+csv=$build/benchmarks/naca0012_su2.csv
+cat > "$work/case.toml" <<'TOML'
+[case]
+name = "naca0012-m08-su2-comparison"
+dimension = 2
+[geometry]
+max_level = 18
+feature_levels = 2
+[[geometry.part]]
+shape = "naca4"
+digits = "0012"
+points_per_side = 1025
+[domain]
+lo = [-1023.5, -1024.0]
+hi = [1024.5, 1024.0]
+root_cells = [1, 1]
+base_level = 3
+[[refine]]
+kind = "box"
+lo = [-0.6, -0.6]
+hi = [1.8, 0.6]
+level = 15
+[[refine]]
+kind = "box"
+lo = [-3.0, -3.0]
+hi = [4.0, 3.0]
+level = 13
+[[refine]]
+kind = "box"
+lo = [-12.0, -12.0]
+hi = [13.0, 12.0]
+level = 11
+[[refine]]
+kind = "box"
+lo = [-100.0, -100.0]
+hi = [100.0, 100.0]
+level = 7
+[freestream]
+mach = 0.8
+alpha_deg = 1.25
+[reference]
+length = 1.0
+area = 1.0
+moment_centre = [0.25, 0.0]
+[time]
+cycles = 150
+residual_drop = 6.0
+[output]
+vtk_volume = false
+vtk_surface = false
+TOML
+echo "benchmark,case,metric,value,unit,threads,cells" > "$csv.tmp"
+median() { sort -g | awk '{a[NR]=$1} END {print a[int((NR+1)/2)]}'; }
+now() { date +%s.%N; }
+
+for threads in 1 2; do
+  totals=() meshes=() solves=()
+  for _ in $(seq "$repeat"); do
+    t0=$(now)
+    "$mesher" "$work/case.toml" -o "$work/naca.cwm" --threads "$threads" -q --multigrid-levels 8
+    t1=$(now)
+    log=$("$solver" "$work/case.toml" --mesh "$work/naca.cwm" -o "$work/out" --threads "$threads" 2>&1)
+    t2=$(now)
+    meshes+=("$(awk -v a="$t0" -v b="$t1" 'BEGIN {print b - a}')")
+    solves+=("$(awk -v a="$t1" -v b="$t2" 'BEGIN {print b - a}')")
+    totals+=("$(awk -v a="$t0" -v b="$t2" 'BEGIN {print b - a}')")
+  done
+  cells=$(sed -n 's/.*solver: \([0-9]*\) cells,.*/\1/p' <<<"$log")
+  cycles=$(sed -n 's/.*steady: \([0-9]*\) cycles.*/\1/p' <<<"$log")
+  orders=$(sed -n 's/.*residual down \([0-9.]*\) orders.*/\1/p' <<<"$log")
+  cl=$(sed -n 's/.*loads:.*CL \([-0-9.]*\).*/\1/p' <<<"$log")
+  cd=$(sed -n 's/.*loads:.*CD \([-0-9.]*\).*/\1/p' <<<"$log")
+  m=$(printf '%s\n' "${meshes[@]}" | median)
+  s=$(printf '%s\n' "${solves[@]}" | median)
+  t=$(printf '%s\n' "${totals[@]}" | median)
+  su2=$([ "$threads" = 1 ] && echo 6.6 || echo 3.9)
+  printf 'threads %d: %d cells, mesh %.2f s + solve %.2f s = %.2f s (SU2 %.1f s, ratio %.2f; target %.2f s); %s cycles, %s orders; CL %s (SU2 0.3285, ref 0.35), CD %s\n' \
+    "$threads" "$cells" "$m" "$s" "$t" "$su2" "$(awk -v a="$t" -v b="$su2" 'BEGIN {print b / a}')" \
+    "$(awk -v b="$su2" 'BEGIN {print b / 5}')" "$cycles" "$orders" "$cl" "$cd"
+  {
+    echo "naca0012_su2,m0.8,mesh_seconds,$m,s,$threads,$cells"
+    echo "naca0012_su2,m0.8,solve_seconds,$s,s,$threads,$cells"
+    echo "naca0012_su2,m0.8,total_seconds,$t,s,$threads,$cells"
+    echo "naca0012_su2,m0.8,su2_over_cartwheel,$(awk -v a="$t" -v b="$su2" 'BEGIN {print b / a}'),ratio,$threads,$cells"
+    echo "naca0012_su2,m0.8,cycles,$cycles,count,$threads,$cells"
+    echo "naca0012_su2,m0.8,orders,$orders,orders,$threads,$cells"
+    echo "naca0012_su2,m0.8,CL,$cl,1,$threads,$cells"
+    echo "naca0012_su2,m0.8,CD,$cd,1,$threads,$cells"
+  } >> "$csv.tmp"
+done
+mv "$csv.tmp" "$csv"
+echo "wrote $csv"
