@@ -4,7 +4,7 @@
 # orders in 150 iterations, 6.6 s on one core and 3.9 s on two, CL 0.3285, CD 0.0215; the
 # target is a CL at least as close to 0.35 with the residual down 6 orders, mesh generation
 # included, in under a fifth of SU2's time: 1.3 s on one core, 0.8 s on two).
-# Runs mesher + solver on the case of tests/unit/solver/test_multigrid.cpp (about 5.5k cells,
+# Runs mesher + solver on tests/data/solver/naca0012_m08.toml (the multigrid test's case: 5.5k cells,
 # wall cells of 1/128 chord) REPEAT times per thread count (default 3), prints the medians and
 # writes BUILD/benchmarks/naca0012_su2.csv (benchmark,case,metric,value,unit,threads,cells).
 #   [CARTWHEEL_BUILD_DIR=DIR] benchmarks/naca0012_su2.sh [REPEAT]
@@ -18,56 +18,9 @@ repeat=${1:-3}
 work=$build/benchmarks/naca0012_su2
 mkdir -p "$work"
 csv=$build/benchmarks/naca0012_su2.csv
-cat > "$work/case.toml" <<'TOML'
-[case]
-name = "naca0012-m08-su2-comparison"
-dimension = 2
-[geometry]
-max_level = 18
-feature_levels = 2
-[[geometry.part]]
-shape = "naca4"
-digits = "0012"
-points_per_side = 1025
-[domain]
-lo = [-1023.5, -1024.0]
-hi = [1024.5, 1024.0]
-root_cells = [1, 1]
-base_level = 3
-[[refine]]
-kind = "box"
-lo = [-0.6, -0.6]
-hi = [1.8, 0.6]
-level = 15
-[[refine]]
-kind = "box"
-lo = [-3.0, -3.0]
-hi = [4.0, 3.0]
-level = 13
-[[refine]]
-kind = "box"
-lo = [-12.0, -12.0]
-hi = [13.0, 12.0]
-level = 11
-[[refine]]
-kind = "box"
-lo = [-100.0, -100.0]
-hi = [100.0, 100.0]
-level = 7
-[freestream]
-mach = 0.8
-alpha_deg = 1.25
-[reference]
-length = 1.0
-area = 1.0
-moment_centre = [0.25, 0.0]
-[time]
-cycles = 150
-residual_drop = 6.0
-[output]
-vtk_volume = false
-vtk_surface = false
-TOML
+# The case of the multigrid test, with the VTK output off (only loads and convergence count).
+{ cat "$top/tests/data/solver/naca0012_m08.toml"; printf '[output]\nvtk_volume = false\nvtk_surface = false\n'; } \
+  > "$work/case.toml"
 echo "benchmark,case,metric,value,unit,threads,cells" > "$csv.tmp"
 median() { sort -g | awk '{a[NR]=$1} END {print a[int((NR+1)/2)]}'; }
 now() { date +%s.%N; }

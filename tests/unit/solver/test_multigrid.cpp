@@ -13,53 +13,7 @@ namespace cartwheel {
 namespace {
 
 TEST(Multigrid, TransonicAirfoilConvergesSixOrdersWithin150WCycles) {
-    const Case c = test::solver_case("solver_multigrid_naca", R"(
-[case]
-name = "multigrid-naca0012-m8"
-dimension = 2
-[geometry]
-max_level = 18
-feature_levels = 2
-[[geometry.part]]
-shape = "naca4"
-digits = "0012"
-points_per_side = 1025
-[domain]
-lo = [-1023.5, -1024.0]
-hi = [1024.5, 1024.0]
-root_cells = [1, 1]
-base_level = 3
-[[refine]]
-kind = "box"
-lo = [-0.6, -0.6]
-hi = [1.8, 0.6]
-level = 15
-[[refine]]
-kind = "box"
-lo = [-3.0, -3.0]
-hi = [4.0, 3.0]
-level = 13
-[[refine]]
-kind = "box"
-lo = [-12.0, -12.0]
-hi = [13.0, 12.0]
-level = 11
-[[refine]]
-kind = "box"
-lo = [-100.0, -100.0]
-hi = [100.0, 100.0]
-level = 7
-[freestream]
-mach = 0.8
-alpha_deg = 1.25
-[reference]
-length = 1.0
-area = 1.0
-moment_centre = [0.25, 0.0]
-[time]
-cycles = 150
-residual_drop = 6.0
-)");
+    const Case c = load_case(test::test_data_dir() / "solver/naca0012_m08.toml");
     const CartesianMesh<2> mesh = test::mesh_of<2>(c, 8);
     const SteadyReport mg = solve_steady<2>(c, mesh, SteadyOptions{}, nullptr);
     SteadyOptions single;
