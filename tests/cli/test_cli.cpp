@@ -233,7 +233,7 @@ TEST(Cli, MesherRefusesBadGeometryWithoutOutput) {
     }
 }
 
-TEST(Cli, SolverRefusesCaseWithoutFreestream) {
+TEST(Cli, SolverRefusesNoFreestreamAForeignOrTruncatedMeshAndAMeshAsRestart) {
     const fs::path dir = test::scratch_dir("cli_solver");
     write_one_cell_mesh(dir / "mesh.cwm", "sphere");
     Outcome r = run("solver",
@@ -246,6 +246,16 @@ TEST(Cli, SolverRefusesCaseWithoutFreestream) {
             data("casefile/rm1_schedule1.toml") + " --mesh " + (dir / "mesh.cwm").string(), dir);
     expect_one_line_error(other, "solver", 1);
     EXPECT_THAT(other.err, HasSubstr("is a mesh of case 'sphere'"));
+
+    // A truncated mesh: one line naming the file, nothing written.
+    const fs::path cut = test::scratch_dir("cli_solver_truncated") / "mesh.cwm";
+    fs::copy_file(dir / "mesh.cwm", cut);
+    fs::resize_file(cut, fs::file_size(cut) - 100);
+    Outcome truncated = run(
+        "solver",
+        data("cli/sphere.toml") + " --mesh " + cut.string() + " -o " + (dir / "out").string(), dir);
+    expect_one_line_error(truncated, "solver", 1);
+    EXPECT_THAT(truncated.err, HasSubstr("truncated"));
 
     EXPECT_EQ(files_in(dir), 1u); // only the mesh we wrote
 
