@@ -11,7 +11,7 @@ SpatialScheme spatial_scheme_of(const SolverSettings& s) {
     return scheme;
 }
 
-MultigridSettings multigrid_settings_of(const SolverSettings& s) {
+MultigridSettings multigrid_settings_of(const SolverSettings& s, int dimension) {
     MultigridSettings m;
     m.rk_coefficients = s.rk_coefficients;
     m.cfl = s.cfl;
@@ -19,6 +19,7 @@ MultigridSettings multigrid_settings_of(const SolverSettings& s) {
     m.pre_smoothing = s.pre_smoothing;
     m.post_smoothing = s.post_smoothing;
     m.coarsest_smoothing = s.coarsest_smoothing;
+    m.correction_damping = s.correction_damping.value_or(default_correction_damping(dimension));
     return m;
 }
 

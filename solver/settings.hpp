@@ -9,7 +9,7 @@
 namespace cartwheel {
 
 SpatialScheme spatial_scheme_of(const SolverSettings& s);
-MultigridSettings multigrid_settings_of(const SolverSettings& s);
+MultigridSettings multigrid_settings_of(const SolverSettings& s, int dimension);
 /// Freestream and symmetry planes of the case.
 template <int Dim> BoundaryData<Dim> boundary_data_of(const Case& c, const Gas& gas);
 

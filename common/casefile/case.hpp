@@ -204,11 +204,14 @@ struct SolverSettings {
     double venkatakrishnan_k = 5.0; ///< Venkatakrishnan's K (> 0)
     double cfl = 2.0;               ///< pseudo-time CFL number of the Runge-Kutta smoother
     std::vector<double> rk_coefficients{0.0695, 0.1602, 0.2898, 0.5060, 1.0}; ///< stage alphas
-    int multigrid_levels = 0;       ///< levels used, the fine one included; 0: all in the mesh
-    std::string cycle = "W";        ///< "V" or "W"
-    int pre_smoothing = 2;          ///< RK steps before restriction, per level
-    int post_smoothing = 0;         ///< RK steps after prolongation, per level
-    int coarsest_smoothing = 2;     ///< RK steps on the coarsest level
+    int multigrid_levels = 0;   ///< levels used, the fine one included; 0: all in the mesh
+    std::string cycle = "W";    ///< "V" or "W"
+    int pre_smoothing = 2;      ///< RK steps before restriction, per level
+    int post_smoothing = 0;     ///< RK steps after prolongation, per level
+    int coarsest_smoothing = 2; ///< RK steps on the coarsest level
+    /// Factor in (0, 1] on the coarse-grid correction; unset: the solver's default for the
+    /// dimension (1 in 2D, 0.8 in 3D: see solver/multigrid/multigrid.hpp).
+    std::optional<double> correction_damping;
     bool full_multigrid = false;    ///< start by converging on the coarse levels first
     int full_multigrid_cycles = 20; ///< cycles per coarse level of the full-multigrid start
 };

@@ -135,7 +135,7 @@ template <int Dim> void Multigrid<Dim>::cycle_from(std::size_t k) {
     tbb::combinable<std::size_t> rejected([] { return std::size_t{0}; });
     for_cells(L.q.size(), [&](std::size_t i) {
         const auto p = static_cast<std::size_t>(parent[i]);
-        const State next = L.q[i] + (C.q[p] - C.q_restricted[p]);
+        const State next = L.q[i] + m_settings.correction_damping * (C.q[p] - C.q_restricted[p]);
         if (physical(next))
             L.q[i] = next;
         else

@@ -30,7 +30,16 @@ struct MultigridSettings {
     int pre_smoothing = 2;
     int post_smoothing = 0;
     int coarsest_smoothing = 2;
+    /// Factor on the coarse-grid correction. Undamped (1) on 3D RM-1 at M 1.6 with 5 or 6
+    /// levels, the FAS cycle reaches a fixed point that is not the solution (the residual
+    /// freezes at 1.4 orders, at first order too); 0.8 converges (3.3 orders in 50 W-cycles,
+    /// second order, where 4 undamped levels give 3.2), while on the 2D NACA 0012 at M 0.8 it
+    /// slows convergence (5.7 instead of 6 orders in 150 cycles). Hence the defaults.
+    double correction_damping = 1.0;
 };
+
+/// The default correction damping in `dim` dimensions (see MultigridSettings).
+inline double default_correction_damping(int dim) { return dim == 3 ? 0.8 : 1.0; }
 
 template <int Dim> class Multigrid {
   public:

@@ -119,8 +119,8 @@ template <int Dim> SteadyReport solve_steady_on(const Case& c, const CartesianMe
     if (releasable) release_flow_geometry(*releasable);
     const BoundaryData<Dim> boundary = boundary_data_of<Dim>(c, gas);
     // Held by pointer so that its working memory can be freed before the final snapshot.
-    auto multigrid = std::make_unique<Multigrid<Dim>>(levels, gas, spatial_scheme_of(c.solver),
-                                                      boundary, multigrid_settings_of(c.solver));
+    auto multigrid = std::make_unique<Multigrid<Dim>>(
+        levels, gas, spatial_scheme_of(c.solver), boundary, multigrid_settings_of(c.solver, Dim));
     Multigrid<Dim>& mg = *multigrid;
     spdlog::info("solver: {} cells, {} faces, {} walls; {} multigrid level(s)",
                  levels[0].cell_count(), levels[0].face_count(), levels[0].wall_count(),
