@@ -24,12 +24,16 @@
 # Cores. Each process runs TBB with --threads T, T = cores / N for make -jN (at least 1;
 # N from MAKEFLAGS, which make sets inside recipes), so that N x T <= cores: -j1 gives one
 # process all cores, -j2 on 2 cores gives two single-threaded processes. `make -j` (no limit)
-# gives T = 1. THREADS=T overrides it; CORES=C overrides the core count (nproc).
+# gives T = 1. THREADS=T overrides it; CORES=C overrides the core count (nproc). The one
+# exception is the base mesh of DIFFERENCES=yes: nothing else can run while it is built (every
+# other product depends on it), so it runs with all the cores (T = cores, or THREADS).
 #
 # Variables: BIN (the executables' folder), MESHER, REMAP (another remap, e.g. a stand-in
 # script for testing the rules), CASE, OUT, THREADS, CORES, DIFFERENCES=yes|no (default yes:
 # every mesh but the base, PLAN_BASE, is stored as its difference from it, mesher --base; remap
-# and the solver read either form; no: every mesh stored whole).
+# and the solver read either form; no: every mesh stored whole), SWEPT=conservative|paper
+# (default conservative: remap's swept-cell treatment; paper passes --paper-swept-cells, the
+# method paper's non-conservative approximation, whose conservation defect the summary reports).
 
 BIN         ?= ../../build/bin
 MESHER      ?= $(BIN)/mesher
@@ -37,6 +41,7 @@ REMAP       ?= $(BIN)/remap
 CASE        ?= case.toml
 OUT         ?= out
 DIFFERENCES ?= yes
+SWEPT       ?= conservative
 CORES       ?= $(shell nproc 2>/dev/null || echo 1)
 
 # make's job count: from MAKEFLAGS as make sets it for recipes (-jN; a bare -j is unlimited: 0).
@@ -62,7 +67,13 @@ include $(OUT)/steps.mk
 # How meshes are stored (DIFFERENCES), kept in a file rewritten only when it changes: switching
 # DIFFERENCES rebuilds the meshes.
 $(shell mkdir -p $(OUT) && { [ "$$(cat $(OUT)/storage 2>/dev/null)" = "differences=$(DIFFERENCES)" ] || echo "differences=$(DIFFERENCES)" >$(OUT)/storage; })
+# Likewise the swept-cell treatment of the operators (SWEPT): switching it rebuilds them.
+$(shell mkdir -p $(OUT) && { [ "$$(cat $(OUT)/swept 2>/dev/null)" = "swept=$(SWEPT)" ] || echo "swept=$(SWEPT)" >$(OUT)/swept; })
 endif
+ifeq ($(filter conservative paper,$(SWEPT)),)
+$(error SWEPT=$(SWEPT): expected conservative or paper)
+endif
+remap_options = $(if $(filter paper,$(SWEPT)),--paper-swept-cells)
 
 MESH_FILES     := $(PLAN_MESHES:%=$(OUT)/meshes/%.cwm)
 OPERATOR_FILES := $(PLAN_OPERATORS:%=$(OUT)/operators/%.cwo)
@@ -74,22 +85,27 @@ operators: $(OPERATOR_FILES)
 
 # 2. The meshes. With DIFFERENCES=yes every mesh but the base is stored as its difference from
 # the base, and so depends on it.
+# The base is then built alone (every other product waits for it), so it gets all the cores.
 ifeq ($(DIFFERENCES),yes)
 $(filter-out $(BASE_FILE),$(MESH_FILES)): $(BASE_FILE)
 base_option = $(if $(filter $(PLAN_BASE),$*),,--base $(BASE_FILE))
+mesh_threads = $(if $(filter $(PLAN_BASE),$*),$(or $(THREADS),$(CORES)),$(threads))
+else
+mesh_threads = $(threads)
 endif
 
 $(MESH_FILES): $(OUT)/meshes/%.cwm: $(CASE) $(MESHER) $(PLAN_INPUTS) $(OUT)/storage
 	@mkdir -p $(OUT)/meshes $(OUT)/logs
-	@$(MESHER) --threads $(threads) $(CASE) --step $(PLAN_MESH_STEP.$*) -o $@ $(base_option) \
+	@$(MESHER) --threads $(mesh_threads) $(CASE) --step $(PLAN_MESH_STEP.$*) -o $@ $(base_option) \
 	    >$(OUT)/logs/$*.log 2>&1 || { tail -n 5 $(OUT)/logs/$*.log >&2; exit 1; }
-	@echo "[$$(ls $(OUT)/meshes | grep -c '^step_.*\.cwm$$')/$(PLAN_UNIQUE_MESHES)] meshes: $@ (step $(PLAN_MESH_STEP.$*), serves $(PLAN_MESH_USES.$*) of $(PLAN_STEPS) steps; $(threads) threads)"
+	@echo "[$$(ls $(OUT)/meshes | grep -c '^step_.*\.cwm$$')/$(PLAN_UNIQUE_MESHES)] meshes: $@ (step $(PLAN_MESH_STEP.$*), serves $(PLAN_MESH_USES.$*) of $(PLAN_STEPS) steps; $(mesh_threads) threads)"
 
 # 3. The operators, each between the two meshes it maps.
 $(OPERATOR_FILES): $(OUT)/operators/%.cwo: $$(OUT)/meshes/$$(PLAN_OPERATOR_FROM.$$*).cwm \
-                                           $$(OUT)/meshes/$$(PLAN_OPERATOR_TO.$$*).cwm $(REMAP)
+                                           $$(OUT)/meshes/$$(PLAN_OPERATOR_TO.$$*).cwm $(REMAP) \
+                                           $(OUT)/swept
 	@mkdir -p $(OUT)/operators $(OUT)/logs
-	@$(REMAP) --threads $(threads) $(word 1,$^) $(word 2,$^) -o $@ >$(OUT)/logs/$*.log 2>&1 || { \
+	@$(REMAP) --threads $(threads) $(remap_options) $(word 1,$^) $(word 2,$^) -o $@ >$(OUT)/logs/$*.log 2>&1 || { \
 	    s=$$?; tail -n 5 $(OUT)/logs/$*.log >&2; \
 	    [ $$s -ne 3 ] || echo "$(REMAP) is not built yet: 'make meshes' builds the meshes alone" >&2; \
 	    exit $$s; }
@@ -97,9 +113,9 @@ $(OPERATOR_FILES): $(OUT)/operators/%.cwo: $$(OUT)/meshes/$$(PLAN_OPERATOR_FROM.
 
 # 4. The summary: written whole (temporary + rename), printed when made; `make summary`
 # prints it again.
-$(OUT)/summary.txt: $(OUT)/steps.mk $(MESH_FILES) $(OPERATOR_FILES) $(SUMMARY_SCRIPT)
+$(OUT)/summary.txt: $(OUT)/steps.mk $(MESH_FILES) $(OPERATOR_FILES) $(SUMMARY_SCRIPT) $(OUT)/swept
 	@sh $(SUMMARY_SCRIPT) $(OUT) $(PLAN_STEPS) $(PLAN_PAIRS) $(PLAN_UNIQUE_MESHES) \
-	    $(PLAN_OPERATOR_COUNT) >$(OUT)/.summary.txt.tmp && mv $(OUT)/.summary.txt.tmp $@
+	    $(PLAN_OPERATOR_COUNT) $(if $(filter yes,$(DIFFERENCES)),$(PLAN_BASE)) >$(OUT)/.summary.txt.tmp && mv $(OUT)/.summary.txt.tmp $@
 	$(if $(filter summary,$(MAKECMDGOALS)),,@cat $@)
 
 summary: $(OUT)/summary.txt

@@ -33,6 +33,117 @@ constexpr const char* meshes_section = "operator.meshes";
 
 std::string id_text(std::uint64_t id) { return fmt::format("{:016x}", id); }
 
+/// The matrix as stored. Most rows of an operator are cells present unchanged at both steps: one
+/// entry of weight exactly 1, and runs of them map consecutive rows onto consecutive columns
+/// (both meshes are in space-filling-curve order). Those are stored as runs, section
+/// "unit.runs" (row, column, length triples: rows row + k take column + k with weight 1); the
+/// other rows as a sparse list of rows, "rest.row" (ascending), "rest.count" (entries each)
+/// and their "rest.column" and "rest.weight". About a quarter of the plain CSR's bytes for
+/// the quickstart's canard pair (docs/remap.md).
+struct StoredMatrix {
+    std::vector<std::int64_t> runs; ///< (row, column, length) triples
+    std::vector<std::int32_t> rest_row;
+    std::vector<std::uint32_t> rest_count;
+    std::vector<std::int32_t> rest_column;
+    std::vector<double> rest_weight;
+};
+
+bool is_unit_row(const RemapOperator& op, std::size_t j) {
+    return op.row_start[j + 1] - op.row_start[j] == 1 &&
+           op.weight[static_cast<std::size_t>(op.row_start[j])] == 1.0;
+}
+
+StoredMatrix stored_matrix(const RemapOperator& op) {
+    StoredMatrix m;
+    for (std::size_t j = 0; j < op.to_cells; ++j) {
+        const auto first = static_cast<std::size_t>(op.row_start[j]);
+        if (is_unit_row(op, j)) {
+            const std::int64_t column = op.column[first];
+            const std::size_t n = m.runs.size();
+            if (n >= 3 && m.runs[n - 3] + m.runs[n - 1] == static_cast<std::int64_t>(j) &&
+                m.runs[n - 2] + m.runs[n - 1] == column)
+                ++m.runs[n - 1];
+            else
+                m.runs.insert(m.runs.end(), {static_cast<std::int64_t>(j), column, 1});
+            continue;
+        }
+        const auto last = static_cast<std::size_t>(op.row_start[j + 1]);
+        m.rest_row.push_back(static_cast<std::int32_t>(j));
+        m.rest_count.push_back(static_cast<std::uint32_t>(last - first));
+        m.rest_column.insert(m.rest_column.end(),
+                             op.column.begin() + static_cast<std::ptrdiff_t>(first),
+                             op.column.begin() + static_cast<std::ptrdiff_t>(last));
+        m.rest_weight.insert(m.rest_weight.end(),
+                             op.weight.begin() + static_cast<std::ptrdiff_t>(first),
+                             op.weight.begin() + static_cast<std::ptrdiff_t>(last));
+    }
+    return m;
+}
+
+/// The CSR arrays of `op` (to_cells set) from the stored form; "" or the first inconsistency.
+std::string expand_matrix(const StoredMatrix& m, RemapOperator& op) {
+    if (op.to_cells > static_cast<std::uint64_t>(INT32_MAX))
+        return "more rows than 32-bit indices hold";
+    if (m.runs.size() % 3 != 0) return "unit runs not in triples";
+    if (m.rest_row.size() != m.rest_count.size()) return "rest rows and counts differ in number";
+    if (m.rest_column.size() != m.rest_weight.size())
+        return "rest columns and weights differ in number";
+    const std::size_t rows = op.to_cells;
+    // Entries per row: -1 = not yet given.
+    std::vector<std::int64_t> count(rows, -1);
+    std::uint64_t entries = 0;
+    for (std::size_t r = 0; r < m.runs.size(); r += 3) {
+        const std::int64_t row = m.runs[r], length = m.runs[r + 2];
+        if (row < 0 || length < 1 || static_cast<std::uint64_t>(row + length) > rows)
+            return fmt::format("unit run {} out of range", r / 3);
+        for (std::int64_t k = 0; k < length; ++k) {
+            if (count[static_cast<std::size_t>(row + k)] >= 0)
+                return fmt::format("row {} given twice", row + k);
+            count[static_cast<std::size_t>(row + k)] = 1;
+        }
+        entries += static_cast<std::uint64_t>(length);
+    }
+    std::uint64_t rest_entries = 0;
+    for (std::size_t r = 0; r < m.rest_row.size(); ++r) {
+        const std::int32_t row = m.rest_row[r];
+        if (row < 0 || static_cast<std::uint64_t>(row) >= rows)
+            return fmt::format("rest row {} out of range", row);
+        if (count[static_cast<std::size_t>(row)] >= 0)
+            return fmt::format("row {} given twice", row);
+        count[static_cast<std::size_t>(row)] = m.rest_count[r];
+        rest_entries += m.rest_count[r];
+    }
+    if (rest_entries != m.rest_column.size()) return "rest counts do not span the rest entries";
+    entries += rest_entries;
+    op.row_start.assign(rows + 1, 0);
+    for (std::size_t j = 0; j < rows; ++j) {
+        if (count[j] < 0) return fmt::format("row {} is not stored", j);
+        op.row_start[j + 1] = op.row_start[j] + count[j];
+    }
+    op.column.assign(entries, 0);
+    op.weight.assign(entries, 1.0);
+    for (std::size_t r = 0; r < m.runs.size(); r += 3)
+        for (std::int64_t k = 0; k < m.runs[r + 2]; ++k) {
+            const auto e =
+                static_cast<std::size_t>(op.row_start[static_cast<std::size_t>(m.runs[r] + k)]);
+            const std::int64_t column = m.runs[r + 1] + k;
+            if (column < 0 || column > INT32_MAX)
+                return fmt::format("unit run {} names column {}", r / 3, column);
+            op.column[e] = static_cast<std::int32_t>(column);
+        }
+    std::size_t from = 0;
+    for (std::size_t r = 0; r < m.rest_row.size(); ++r) {
+        const auto e =
+            static_cast<std::size_t>(op.row_start[static_cast<std::size_t>(m.rest_row[r])]);
+        std::copy_n(m.rest_column.begin() + static_cast<std::ptrdiff_t>(from), m.rest_count[r],
+                    op.column.begin() + static_cast<std::ptrdiff_t>(e));
+        std::copy_n(m.rest_weight.begin() + static_cast<std::ptrdiff_t>(from), m.rest_count[r],
+                    op.weight.begin() + static_cast<std::ptrdiff_t>(e));
+        from += m.rest_count[r];
+    }
+    return {};
+}
+
 } // namespace
 
 const char* swept_cell_treatment_name(SweptCellTreatment treatment) {
@@ -93,10 +204,14 @@ std::uint64_t write_remap_operator(const std::filesystem::path& path, const Rema
     w.set_metadata("to_id", id_text(op.to_id));
     const std::array<std::uint64_t, 4> meshes{op.from_id, op.to_id, op.from_cells, op.to_cells};
     w.add_array(meshes_section, std::span<const std::uint64_t>(meshes));
+    StoredMatrix m; // the writer keeps views of its arrays until write()
     if (!op.identity) {
-        w.add_array("csr.row_start", op.row_start);
-        w.add_array("csr.column", op.column);
-        w.add_array("csr.weight", op.weight);
+        m = stored_matrix(op);
+        w.add_array("unit.runs", m.runs);
+        w.add_array("rest.row", m.rest_row);
+        w.add_array("rest.count", m.rest_count);
+        w.add_array("rest.column", m.rest_column);
+        w.add_array("rest.weight", m.rest_weight);
     }
     return w.write(path);
 }
@@ -131,9 +246,18 @@ RemapOperator read_remap_operator(const std::filesystem::path& path, std::uint64
         throw InputError(fmt::format("{}: missing or invalid swept_cells metadata", file));
     op.swept = swept == "paper" ? SweptCellTreatment::paper : SweptCellTreatment::conservative;
     if (!op.identity) {
-        op.row_start = r.array<std::int64_t>("csr.row_start");
-        op.column = r.array<std::int32_t>("csr.column");
-        op.weight = r.array<double>("csr.weight");
+        if (!r.has("unit.runs"))
+            throw InputError(fmt::format("{}: no unit.runs section (an operator written before "
+                                         "the run-length format: rebuild it with remap)",
+                                         file));
+        StoredMatrix m;
+        m.runs = r.array<std::int64_t>("unit.runs");
+        m.rest_row = r.array<std::int32_t>("rest.row");
+        m.rest_count = r.array<std::uint32_t>("rest.count");
+        m.rest_column = r.array<std::int32_t>("rest.column");
+        m.rest_weight = r.array<double>("rest.weight");
+        if (const std::string problem = expand_matrix(m, op); !problem.empty())
+            throw InputError(fmt::format("{}: inconsistent operator: {}", file, problem));
     }
     if (const std::string problem = check_remap_operator(op); !problem.empty())
         throw InputError(fmt::format("{}: inconsistent operator: {}", file, problem));

@@ -11,7 +11,7 @@
 ///   so the content a cell holds is V Q. An operator is conservative if for every column i
 ///   sum_j V_j^{n+1} I_ji = V_i^n (the column sums of diag(V^{n+1}) I diag(V^n)^-1 are 1):
 ///   then sum_j V_j^{n+1} Qhat_j = sum_i V_i^n Q_i for every variable.
-/// - CSR storage: row j's entries are column[row_start[j] .. row_start[j+1]), sorted by
+/// - CSR storage in memory: row j's entries are column[row_start[j] .. row_start[j+1]), sorted by
 ///   column, with the matching weights. A row may be empty (a cell whose value cannot be
 ///   drawn from anywhere; the builder reports it).
 /// - The identity (two identical meshes) stores no matrix: `identity` is set and the CSR

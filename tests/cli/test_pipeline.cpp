@@ -9,6 +9,7 @@
 #include "common/mesh/cartesian_mesh.hpp"
 #include "common/mesh/mesh_difference.hpp"
 #include "remap/operator/remap_operator.hpp"
+#include "tests/cli/pipeline_harness.hpp"
 #include "tests/support/test_paths.hpp"
 
 #include <algorithm>
@@ -17,6 +18,7 @@
 #include <csignal>
 #include <cstdio>
 #include <fstream>
+#include <iostream>
 #include <set>
 #include <sstream>
 #include <sys/wait.h>
@@ -29,70 +31,10 @@
 
 namespace fs = std::filesystem;
 using namespace cartwheel;
+using namespace cartwheel::test;
 using ::testing::HasSubstr;
 
 namespace {
-
-fs::path source_dir() { return test::test_data_dir().parent_path().parent_path(); }
-
-struct Shell {
-    int status = -1;
-    std::string out; ///< stdout and stderr
-};
-
-/// Runs `command` with /bin/sh, stdout and stderr captured together.
-Shell sh(const std::string& command) {
-    Shell r;
-    FILE* pipe = ::popen((command + " 2>&1 </dev/null").c_str(), "r");
-    if (!pipe) return r;
-    char buffer[4096];
-    for (std::size_t n; (n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0;)
-        r.out.append(buffer, n);
-    const int raw = ::pclose(pipe);
-    r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-    return r;
-}
-
-std::string slurp(const fs::path& p) {
-    std::ifstream in(p);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
-
-/// The words of make variable `name` (`NAME := ...`, backslash continuations) in `file`.
-std::vector<std::string> make_words(const fs::path& file, const std::string& name) {
-    std::string text = slurp(file), joined;
-    for (std::size_t i = 0; i < text.size(); ++i) {
-        if (text[i] == '\\' && i + 1 < text.size() && text[i + 1] == '\n') {
-            joined += ' ';
-            ++i;
-        } else {
-            joined += text[i];
-        }
-    }
-    std::istringstream lines(joined);
-    for (std::string line; std::getline(lines, line);) {
-        if (line.rfind(name + " := ", 0) != 0) continue;
-        std::istringstream words(line.substr(name.size() + 4));
-        std::vector<std::string> out;
-        for (std::string w; words >> w;) out.push_back(w);
-        return out;
-    }
-    ADD_FAILURE() << name << " not in " << file;
-    return {};
-}
-
-/// A copy of cases/NAME (and the shared pipeline files) in a scratch folder; returns the copy.
-fs::path copy_case(const std::string& name, const std::string& scratch) {
-    const fs::path root = test::scratch_dir(scratch) / "cases";
-    fs::create_directories(root);
-    for (const char* f : {"pipeline.mk", "pipeline-summary.sh"})
-        fs::copy_file(source_dir() / "cases" / f, root / f);
-    fs::copy(source_dir() / "cases" / name, root / name, fs::copy_options::recursive);
-    fs::remove_all(root / name / "out"); // a developer's own run of the case, if any
-    return root / name;
-}
 
 /// A stand-in for remap (same command line; writes its output atomically, logs figures).
 fs::path write_stand_in_remap(const fs::path& dir) {
@@ -104,6 +46,7 @@ out=""; inputs=""
 while [ $# -gt 0 ]; do
   case "$1" in
     --threads) shift 2 ;;
+    --paper-swept-cells) shift ;;
     -o) out=$2; shift 2 ;;
     *) [ -f "$1" ] || { echo "stand-in remap: $1: no such mesh" >&2; exit 1; }; inputs="$inputs $1"; shift ;;
   esac
@@ -118,33 +61,7 @@ echo "stand-in remap: 12 non-zeros, 3 swept cells"
     return script;
 }
 
-std::string make_in(const fs::path& dir, const std::string& args) {
-    return "make -C " + dir.string() + " BIN=" + (test::binary_dir() / "bin").string() + " " + args;
-}
-
 fs::file_time_type mtime(const fs::path& p) { return fs::last_write_time(p); }
-
-/// Every file of the plan: the meshes (read back whole: checksums, structure, a difference's
-/// base and content id) and the
-/// operators (present and non-empty). Returns the mesh paths.
-template <int Dim>
-std::vector<fs::path> expect_products_whole(const fs::path& dir, bool operators = true) {
-    std::vector<fs::path> meshes;
-    for (const std::string& m : make_words(dir / "out/steps.mk", "PLAN_MESHES")) {
-        const fs::path p = dir / "out/meshes" / (m + ".cwm");
-        meshes.push_back(p);
-        EXPECT_NO_THROW({
-            const StepMesh<Dim> step = read_step_mesh<Dim>(p);
-            EXPECT_GT(step.mesh.cell_count(), 0u);
-        }) << p;
-    }
-    for (const std::string& k : make_words(dir / "out/steps.mk", "PLAN_OPERATORS")) {
-        if (!operators) break;
-        const fs::path p = dir / "out/operators" / (k + ".cwo");
-        EXPECT_TRUE(fs::is_regular_file(p) && fs::file_size(p) > 0) << p;
-    }
-    return meshes;
-}
 
 /// Starts `command` in a process group of its own (so that one kill reaches make and its
 /// children); returns its pid, which is the group's id.
@@ -233,25 +150,45 @@ TEST(Pipeline, CoarseRm1BuildsRerunsRebuildsAndSurvivesAKill) {
 TEST(Pipeline, ThreadsTimesJobsStayWithinTheCores) {
     const fs::path dir = copy_case("rm1-dither-coarse", "pipeline_threads");
     ASSERT_EQ(sh(make_in(dir, "plan")).status, 0);
+    // The --threads of the mesher commands `make -n meshes ARGS` would run: those of the meshes
+    // stored as differences (--base), which run side by side, and that of the base, which
+    // runs alone; each must be one value.
+    struct Threads {
+        std::string differences, base;
+    };
     const auto threads_of = [&](const std::string& args) {
         const Shell r = sh(make_in(dir, "-n meshes " + args));
         EXPECT_EQ(r.status, 0) << r.out;
-        std::set<std::string> seen;
-        for (std::size_t at = 0; (at = r.out.find("--threads ", at)) != std::string::npos;) {
-            at += 10;
-            seen.insert(r.out.substr(at, r.out.find(' ', at) - at));
+        std::set<std::string> differences, base;
+        std::istringstream lines(r.out);
+        for (std::string line; std::getline(lines, line);) {
+            const std::size_t at = line.find("--threads ");
+            if (at == std::string::npos) continue;
+            const std::string t = line.substr(at + 10, line.find(' ', at + 10) - at - 10);
+            (line.find("--base") != std::string::npos ? differences : base).insert(t);
         }
-        EXPECT_EQ(seen.size(), 1u) << r.out;
-        return seen.empty() ? std::string() : *seen.begin();
+        EXPECT_LE(differences.size(), 1u) << r.out;
+        EXPECT_EQ(base.size(), 1u) << r.out;
+        Threads t;
+        if (!differences.empty()) t.differences = *differences.begin();
+        if (!base.empty()) t.base = *base.begin();
+        return t;
     };
-    EXPECT_EQ(threads_of("CORES=8"), "8");
-    EXPECT_EQ(threads_of("-j1 CORES=8"), "8");
-    EXPECT_EQ(threads_of("-j2 CORES=8"), "4");
-    EXPECT_EQ(threads_of("-j3 CORES=8"), "2");
-    EXPECT_EQ(threads_of("-j2 CORES=2"), "1");
-    EXPECT_EQ(threads_of("-j4 CORES=2"), "1");
-    EXPECT_EQ(threads_of("-j CORES=8"), "1");
-    EXPECT_EQ(threads_of("-j2 CORES=8 THREADS=3"), "3");
+    // Side by side, jobs x threads stays within the cores.
+    EXPECT_EQ(threads_of("CORES=8").differences, "8");
+    EXPECT_EQ(threads_of("-j1 CORES=8").differences, "8");
+    EXPECT_EQ(threads_of("-j2 CORES=8").differences, "4");
+    EXPECT_EQ(threads_of("-j3 CORES=8").differences, "2");
+    EXPECT_EQ(threads_of("-j2 CORES=2").differences, "1");
+    EXPECT_EQ(threads_of("-j4 CORES=2").differences, "1");
+    EXPECT_EQ(threads_of("-j CORES=8").differences, "1");
+    EXPECT_EQ(threads_of("-j2 CORES=8 THREADS=3").differences, "3");
+    // The base, built before anything else can start, has every core (or THREADS).
+    EXPECT_EQ(threads_of("-j2 CORES=8").base, "8");
+    EXPECT_EQ(threads_of("-j CORES=8").base, "8");
+    EXPECT_EQ(threads_of("-j2 CORES=8 THREADS=3").base, "3");
+    // Stored whole, every mesh is independent of the base: all run side by side.
+    EXPECT_EQ(threads_of("-j2 CORES=8 DIFFERENCES=no").base, "4");
 }
 
 TEST(Pipeline, Schedule1PlanCountsTheDistinctDeflections) {
@@ -276,12 +213,13 @@ TEST(Pipeline, Schedule1PlanCountsTheDistinctDeflections) {
                 HasSubstr(fmt::format("unique meshes  {}\n", distinct.size())));
 }
 
-TEST(Pipeline, AgardCt5MeshesOnePeriod) {
+TEST(Pipeline, AgardCt5MeshesAndRemapsOnePeriod) {
     const fs::path dir = copy_case("agard-ct5", "pipeline_agard_ct5");
-    const Shell r = sh(make_in(dir, "-j2 meshes"));
+    const Shell r = sh(make_in(dir, "-j2"));
     ASSERT_EQ(r.status, 0) << r.out;
     EXPECT_EQ(make_words(dir / "out/steps.mk", "PLAN_STEPS"), std::vector<std::string>{"72"});
-    const std::vector<fs::path> meshes = expect_products_whole<2>(dir, false);
+    EXPECT_EQ(make_words(dir / "out/steps.mk", "PLAN_PERIODIC"), std::vector<std::string>{"yes"});
+    const std::vector<fs::path> meshes = expect_products_whole<2>(dir);
     EXPECT_GE(meshes.size(), 60u);
     // The airfoil moves through the fixed mesh: the quarter-period mesh differs from step 0's.
     // (stored whole or as differences from the base, DIFFERENCES: read either way)
@@ -290,6 +228,27 @@ TEST(Pipeline, AgardCt5MeshesOnePeriod) {
     EXPECT_EQ(a.lo, b.lo);
     EXPECT_NE(a.volume, b.volume);
     EXPECT_EQ(b.step, 18);
+    // The same checks as RM-1's: every operator of the period (the wrap-around one included)
+    // conserves every total to round-off and refuses the meshes swapped.
+    const PlanConservation c = check_plan_conservation<2>(dir);
+    EXPECT_EQ(c.operators, make_words(dir / "out/steps.mk", "PLAN_OPERATORS").size());
+    EXPECT_GE(c.operators, 60u);
+    EXPECT_EQ(c.refused_swapped, c.operators);
+    EXPECT_LT(c.worst, 1e-12) << "at " << c.worst_operator;
+
+    // With the method paper's swept-cell approximation the operators are rebuilt (only they)
+    // and the summary reports their conservation defect, which is not round-off.
+    const auto mesh_time = mtime(meshes.front());
+    const Shell paper = sh(make_in(dir, "-j2 SWEPT=paper"));
+    ASSERT_EQ(paper.status, 0) << paper.out;
+    EXPECT_EQ(mtime(meshes.front()), mesh_time);
+    EXPECT_THAT(paper.out, HasSubstr("(paper swept cells)"));
+    const PlanConservation p = check_plan_conservation<2>(dir);
+    EXPECT_GT(p.worst, 1e-12) << "the paper's approximation conserved to round-off";
+    EXPECT_LT(p.worst, 1e-3);
+    std::cout << "AGARD CT5, " << c.operators << " operators: largest relative defect of a total "
+              << c.worst << " (conservative), " << p.worst << " at " << p.worst_operator
+              << " (paper)\n";
 }
 
 TEST(Pipeline, CoarseRm1StoresStepsAsDifferencesFromTheBase) {
@@ -345,33 +304,15 @@ TEST(Pipeline, RealRemapBuildsEveryOperator) {
     // Every operator of the revolution, the wrap-around pair included, keeps the totals of a
     // non-uniform state to round-off (default, conservative swept-cell treatment), and is
     // refused for the meshes the other way round.
-    const fs::path plan = dir / "out/steps.mk";
-    double worst = 0.0;
-    std::size_t operators = 0;
-    for (const std::string& k : make_words(plan, "PLAN_OPERATORS")) {
-        const auto mesh = [&](const std::string& side) {
-            return read_step_mesh<3>(
-                dir / "out/meshes" /
-                (make_words(plan, "PLAN_OPERATOR_" + side + "." + k).at(0) + ".cwm"));
-        };
-        const StepMesh<3> a = mesh("FROM");
-        const StepMesh<3> b = mesh("TO");
-        const fs::path file = dir / "out/operators" / (k + ".cwo");
-        const RemapOperator remap = read_remap_operator(file, a.content_id, b.content_id);
-        EXPECT_THROW((void)read_remap_operator(file, b.content_id, a.content_id), InputError);
-        constexpr int vars = 5;
-        std::vector<double> q(vars * a.mesh.cell_count());
-        for (std::size_t i = 0; i < a.mesh.cell_count(); ++i) {
-            const auto& x = a.mesh.centroid[i];
-            for (int v = 0; v < vars; ++v)
-                q[vars * i + static_cast<std::size_t>(v)] =
-                    1.0 + 0.1 * (v + 1) * x[0] + 0.05 * x[1] * x[2] + 0.01 * v * x[1];
-        }
-        for (const double d : conservation_defect(remap, a.mesh.volume, b.mesh.volume, q, vars))
-            worst = std::max(worst, std::abs(d));
-        ++operators;
-    }
-    EXPECT_GT(operators, 2u);
-    EXPECT_LT(worst, 1e-12) << "largest relative defect of a total over " << operators
-                            << " operators";
+    const PlanConservation c = check_plan_conservation<3>(dir);
+    EXPECT_GT(c.operators, 2u);
+    EXPECT_EQ(c.refused_swapped, c.operators);
+    EXPECT_LT(c.worst, 1e-12) << "largest relative defect of a total over " << c.operators
+                              << " operators, at " << c.worst_operator;
+    // The summary reports the same from remap's own logs, and the build time per operator.
+    const std::string summary = slurp(dir / "out/summary.txt");
+    EXPECT_THAT(summary, HasSubstr("operator build      mean"));
+    EXPECT_THAT(summary, HasSubstr(fmt::format("over {} operators (conservative swept cells)",
+                                               c.operators)));
+    EXPECT_THAT(summary, HasSubstr("differences         "));
 }

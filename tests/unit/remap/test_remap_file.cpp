@@ -92,6 +92,40 @@ TEST(RemapFile, RoundTripAndRefusals) {
     EXPECT_THROW(apply_remap(op, q, 4, out), std::invalid_argument);
 }
 
+TEST(RemapFile, UnitRowsAreStoredAsRuns) {
+    // Rows 0-2 unit weights on consecutive columns (one run), row 3 a unit weight after a
+    // column jump (a second run), row 4 one entry of weight 0.5, row 5 empty, row 6 two
+    // entries, rows 7-8 unit weights continuing row 3's columns but not its rows (a third run).
+    RemapOperator op;
+    op.dimension = 2;
+    op.from_cells = 20;
+    op.to_cells = 9;
+    op.row_start = {0, 1, 2, 3, 4, 5, 5, 7, 8, 9};
+    op.column = {4, 5, 6, 10, 11, 2, 3, 12, 13};
+    op.weight = {1, 1, 1, 1, 0.5, 0.25, 0.75, 1, 1};
+    const fs::path dir = test::scratch_dir("remap_runs");
+    write_remap_operator(dir / "op.cwo", op);
+    const RemapOperator back = read_remap_operator(dir / "op.cwo", 0, 0);
+    EXPECT_EQ(back.row_start, op.row_start);
+    EXPECT_EQ(back.column, op.column);
+    EXPECT_EQ(back.weight, op.weight);
+    const ContainerReader r(dir / "op.cwo", ContainerKind::remap_operator);
+    EXPECT_EQ(r.array<std::int64_t>("unit.runs"),
+              (std::vector<std::int64_t>{0, 4, 3, 3, 10, 1, 7, 12, 2}));
+    EXPECT_EQ(r.array<std::int32_t>("rest.row"), (std::vector<std::int32_t>{4, 5, 6}));
+    EXPECT_EQ(r.array<std::uint32_t>("rest.count"), (std::vector<std::uint32_t>{1, 0, 2}));
+
+    // A real pair: the runs make the file several times smaller than the CSR arrays.
+    const auto& p = test::naca_pair();
+    const RemapOperator naca = build_remap_operator(p.from, p.to).op;
+    write_remap_operator(dir / "naca.cwo", naca);
+    const std::size_t csr_bytes =
+        naca.row_start.size() * 8 + naca.column.size() * 4 + naca.weight.size() * 8;
+    EXPECT_LT(fs::file_size(dir / "naca.cwo"), csr_bytes / 2)
+        << "stored " << fs::file_size(dir / "naca.cwo") << " bytes, CSR " << csr_bytes;
+    EXPECT_EQ(read_remap_operator(dir / "naca.cwo", 0, 0).weight, naca.weight);
+}
+
 TEST(RemapFile, IdentityStoresNoMatrix) {
     const WrittenPair w = write_pair("remap_identity");
     RemapOperator op = build_remap_operator(test::naca_pair().from, test::naca_pair().from).op;
@@ -101,7 +135,8 @@ TEST(RemapFile, IdentityStoresNoMatrix) {
     write_remap_operator(file, op);
     const ContainerReader r(file, ContainerKind::remap_operator);
     EXPECT_EQ(r.metadata("identity"), "yes");
-    EXPECT_FALSE(r.has("csr.weight"));
+    EXPECT_FALSE(r.has("unit.runs"));
+    EXPECT_FALSE(r.has("rest.weight"));
     const RemapOperator back = read_remap_operator(file, w.from_id, w.from_id);
     EXPECT_TRUE(back.identity);
     EXPECT_EQ(back.to_cells, test::naca_pair().from.cell_count());
