@@ -9,17 +9,19 @@
 
 namespace cartwheel {
 
-/// Second-order data: the least-squares stencil, and per cell the primitive gradients and the
-/// limiter factors of the last update. Van Albada is edge-based: on interior faces it limits
-/// each side's increment against the jump across the face (van_albada_increment); at domain-box
-/// faces and walls, where there is no cell across, the cell's Venkatakrishnan factors apply.
+/// Second-order data: the least-squares stencil and per cell the primitive gradients of the
+/// last update. With a cell-based limiter the gradients are stored limited (limit_gradients:
+/// each row times its factor), so a face value is v + G offset. Van Albada is edge-based: on
+/// interior faces it limits each side's increment of the unlimited gradient against the jump
+/// across the face (van_albada_increment); at domain-box faces and walls, where there is no
+/// cell across, the cell's Venkatakrishnan factors `phi` apply (kept for van Albada only).
 template <int Dim> struct LevelResidual<Dim>::Reconstruction {
-    explicit Reconstruction(const FlowLevel<Dim>& level)
+    Reconstruction(const FlowLevel<Dim>& level, bool edge_limiter)
         : stencil(level), gradient(level.cell_count(), PrimitiveGradient<Dim>::Zero()),
-          phi(level.cell_count(), PrimitiveVector<Dim>::Ones()) {}
+          phi(edge_limiter ? level.cell_count() : 0, PrimitiveVector<Dim>::Ones()) {}
     LeastSquaresStencil<Dim> stencil;
     std::vector<PrimitiveGradient<Dim>> gradient;
-    std::vector<PrimitiveVector<Dim>> phi;
+    std::vector<PrimitiveVector<Dim>> phi; ///< van Albada's factors at boundaries, else empty
 };
 
 template <int Dim>
@@ -28,7 +30,9 @@ LevelResidual<Dim>::LevelResidual(const FlowLevel<Dim>& level, const Gas& gas,
     : m_level(level), m_gas(gas), m_scheme(scheme), m_boundary(boundary),
       m_slots(make_flux_slots(level)), m_primitive(level.cell_count()),
       m_slot_flux(m_slots.total()) {
-    if (scheme.order == 2) m_reconstruction = std::make_unique<Reconstruction>(level);
+    if (scheme.order == 2)
+        m_reconstruction =
+            std::make_unique<Reconstruction>(level, scheme.limiter == Limiter::van_albada);
 }
 
 template <int Dim> LevelResidual<Dim>::~LevelResidual() = default;
@@ -36,8 +40,11 @@ template <int Dim> LevelResidual<Dim>::~LevelResidual() = default;
 template <int Dim>
 PrimitiveVector<Dim> LevelResidual<Dim>::face_value(std::size_t cell, const Vec<Dim>& at) const {
     if (!m_reconstruction) return m_primitive[cell];
-    return reconstruct<Dim>(m_primitive[cell], m_reconstruction->gradient[cell],
-                            m_reconstruction->phi[cell], at - m_level.centroid[cell]);
+    const Reconstruction& r = *m_reconstruction;
+    const Vec<Dim> offset = at - m_level.centroid[cell];
+    if (!r.phi.empty())
+        return reconstruct<Dim>(m_primitive[cell], r.gradient[cell], r.phi[cell], offset);
+    return m_primitive[cell] + r.gradient[cell] * offset; // gradients stored limited
 }
 
 template <int Dim> PrimitiveVector<Dim>
@@ -60,10 +67,12 @@ template <int Dim> void LevelResidual<Dim>::update_reconstruction_now() {
     if (m_scheme.limiter == Limiter::none) return;
     LimiterParameters parameters;
     parameters.venkatakrishnan_k = m_scheme.venkatakrishnan_k;
-    const Limiter cell_limiter =
-        m_scheme.limiter == Limiter::van_albada ? Limiter::venkatakrishnan : m_scheme.limiter;
-    compute_limiters<Dim>(m_level, r.stencil, m_primitive, r.gradient, cell_limiter, parameters,
-                          r.phi);
+    if (m_scheme.limiter == Limiter::van_albada)
+        compute_limiters<Dim>(m_level, r.stencil, m_primitive, r.gradient, Limiter::venkatakrishnan,
+                              parameters, r.phi);
+    else
+        limit_gradients<Dim>(m_level, r.stencil, m_primitive, r.gradient, m_scheme.limiter,
+                             parameters);
 }
 
 template <int Dim>

@@ -74,33 +74,53 @@ cell_factors(std::size_t c, const LeastSquaresStencil<Dim>& stencil, std::span<c
     return factor;
 }
 
-template <int Dim, class Value>
-void limiters_of(const FlowLevel<Dim>& level, const LeastSquaresStencil<Dim>& stencil,
-                 std::span<const Value> values, std::span<const PrimitiveGradient<Dim>> gradients,
-                 Limiter limiter, const LimiterParameters& parameters,
-                 std::span<PrimitiveVector<Dim>> phi) {
+/// Throws std::invalid_argument unless every array has the stencil's cells and K >= 0.
+template <int Dim>
+void check_limiter_inputs(const FlowLevel<Dim>& level, const LeastSquaresStencil<Dim>& stencil,
+                          std::size_t values, std::size_t gradients, std::size_t outputs,
+                          const LimiterParameters& parameters) {
     const std::size_t cells = stencil.cell_count();
-    if (level.cell_count() != cells || values.size() != cells || gradients.size() != cells ||
-        phi.size() != cells)
+    if (level.cell_count() != cells || values != cells || gradients != cells || outputs != cells)
         throw std::invalid_argument(
             "compute_limiters: level, values, gradients and factors must have the " +
             std::to_string(cells) + " cells of the stencil");
     if (!(parameters.venkatakrishnan_k >= 0.0))
         throw std::invalid_argument("compute_limiters: venkatakrishnan_k must be >= 0");
-    if (limiter == Limiter::none) {
-        std::fill(phi.begin(), phi.end(), PrimitiveVector<Dim>::Ones());
-        return;
-    }
+}
+
+/// Calls `use(c, factors of c)` for every cell, in parallel (factors from the cell's own
+/// gradient and its neighbours' values).
+template <int Dim, class Value, class Use>
+void for_each_cell_factors(const FlowLevel<Dim>& level, const LeastSquaresStencil<Dim>& stencil,
+                           std::span<const Value> values,
+                           std::span<const PrimitiveGradient<Dim>> gradients, Limiter limiter,
+                           const LimiterParameters& parameters, Use&& use) {
+    const std::size_t cells = stencil.cell_count();
     const double k = limiter == Limiter::venkatakrishnan ? parameters.venkatakrishnan_k : 0.0;
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, cells, cell_grain),
                       [&](const tbb::blocked_range<std::size_t>& range) {
                           for (std::size_t c = range.begin(); c != range.end(); ++c) {
                               const double kh = k * cell_size<Dim>(level, stencil, c);
                               // eps = sqrt((K h)^3)
-                              phi[c] = cell_factors<Dim>(c, stencil, values, gradients[c], limiter,
-                                                         kh * std::sqrt(kh));
+                              use(c, cell_factors<Dim>(c, stencil, values, gradients[c], limiter,
+                                                       kh * std::sqrt(kh)));
                           }
                       });
+}
+
+template <int Dim, class Value>
+void limiters_of(const FlowLevel<Dim>& level, const LeastSquaresStencil<Dim>& stencil,
+                 std::span<const Value> values, std::span<const PrimitiveGradient<Dim>> gradients,
+                 Limiter limiter, const LimiterParameters& parameters,
+                 std::span<PrimitiveVector<Dim>> phi) {
+    check_limiter_inputs<Dim>(level, stencil, values.size(), gradients.size(), phi.size(),
+                              parameters);
+    if (limiter == Limiter::none) {
+        std::fill(phi.begin(), phi.end(), PrimitiveVector<Dim>::Ones());
+        return;
+    }
+    for_each_cell_factors<Dim>(level, stencil, values, gradients, limiter, parameters,
+                               [&](std::size_t c, const PrimitiveVector<Dim>& f) { phi[c] = f; });
 }
 
 } // namespace
@@ -175,6 +195,30 @@ void compute_limiters(const FlowLevel<Dim>& level, const LeastSquaresStencil<Dim
                       std::type_identity_t<std::span<PrimitiveVector<Dim>>> phi) {
     limiters_of<Dim>(level, stencil, values, gradients, limiter, parameters, phi);
 }
+
+template <int Dim>
+void limit_gradients(const FlowLevel<Dim>& level, const LeastSquaresStencil<Dim>& stencil,
+                     std::type_identity_t<std::span<const PrimitiveVector<Dim>>> values,
+                     std::type_identity_t<std::span<PrimitiveGradient<Dim>>> gradients,
+                     Limiter limiter, const LimiterParameters& parameters) {
+    check_limiter_inputs<Dim>(level, stencil, values.size(), gradients.size(), gradients.size(),
+                              parameters);
+    if (limiter == Limiter::none) return;
+    const std::span<const PrimitiveGradient<Dim>> read(gradients.data(), gradients.size());
+    for_each_cell_factors<Dim>(level, stencil, values, read, limiter, parameters,
+                               [&](std::size_t c, const PrimitiveVector<Dim>& f) {
+                                   gradients[c] = f.asDiagonal() * gradients[c];
+                               });
+}
+
+template void limit_gradients<2>(const FlowLevel<2>&, const LeastSquaresStencil<2>&,
+                                 std::span<const PrimitiveVector<2>>,
+                                 std::span<PrimitiveGradient<2>>, Limiter,
+                                 const LimiterParameters&);
+template void limit_gradients<3>(const FlowLevel<3>&, const LeastSquaresStencil<3>&,
+                                 std::span<const PrimitiveVector<3>>,
+                                 std::span<PrimitiveGradient<3>>, Limiter,
+                                 const LimiterParameters&);
 
 template void compute_limiters<2>(const FlowLevel<2>&, const LeastSquaresStencil<2>&,
                                   std::span<const PrimitiveVector<2>>,

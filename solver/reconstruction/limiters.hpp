@@ -94,6 +94,17 @@ void compute_limiters(const FlowLevel<Dim>& level, const LeastSquaresStencil<Dim
                       Limiter limiter, const LimiterParameters& parameters,
                       std::type_identity_t<std::span<PrimitiveVector<Dim>>> phi);
 
+/// Limits the gradients in place: row k of each cell's gradient times that cell's phi_k, the
+/// factor compute_limiters gives (cell c's factors depend on its own gradient and on its
+/// neighbours' values only, so the result is the same). The reconstruction is then
+/// v + G_limited offset, without a factor array: the steady solver's cell-based limiters
+/// (Venkatakrishnan, Barth-Jespersen, minmod) use this. Same checks as compute_limiters.
+template <int Dim>
+void limit_gradients(const FlowLevel<Dim>& level, const LeastSquaresStencil<Dim>& stencil,
+                     std::type_identity_t<std::span<const PrimitiveVector<Dim>>> values,
+                     std::type_identity_t<std::span<PrimitiveGradient<Dim>>> gradients,
+                     Limiter limiter, const LimiterParameters& parameters);
+
 /// The limited linear reconstruction at `offset` = x - x_c: v + phi .* (G offset).
 template <int Dim> PrimitiveVector<Dim> reconstruct(const PrimitiveVector<Dim>& value,
                                                     const PrimitiveGradient<Dim>& gradient,
