@@ -12,6 +12,7 @@ cartwheel_stage(NAME solver
   SOURCES
     solver_inputs.cpp
     mesh/flow_levels.cpp
+    mesh/small_cell_merging.cpp
     reconstruction/least_squares.cpp
     reconstruction/limiters.cpp
     discretization/flux_slots.cpp

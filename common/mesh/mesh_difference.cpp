@@ -340,6 +340,12 @@ facet_key(const typename Surface<Dim>::Facet& f, std::int32_t component) {
     return key;
 }
 
+/// zlib's level for the literal sections: 6 (zlib's default) stores the quickstart's largest
+/// RM-1 difference (canards 30 deg from the base) in 13.5 MB instead of level 1's 14.7 MB
+/// (6.2% -> 5.7% of the full mesh) at no measurable cost in the mesher's wall time (about
+/// 11 s a step on one thread); level 9 saves 1% more for 5 s.
+constexpr int deflate_level = 6;
+
 /// A literal section as stored: u64 size, u64 element size, then the bytes transposed by
 /// element (byte k of every element together: the exponents and high mantissa bytes of
 /// neighbouring centroids are alike) and deflated. About a third of the raw size.
@@ -355,7 +361,7 @@ std::vector<std::byte> pack(std::span<const std::byte> data, std::size_t element
     std::memcpy(out.data(), header, 16);
     if (compress2(reinterpret_cast<Bytef*>(out.data() + 16), &bound,
                   reinterpret_cast<const Bytef*>(planes.data()), static_cast<uLong>(planes.size()),
-                  1) != Z_OK)
+                  deflate_level) != Z_OK)
         throw std::runtime_error("mesh difference: zlib could not compress a section");
     out.resize(16 + bound);
     return out;

@@ -6,6 +6,7 @@
 #include <tbb/parallel_for.h>
 
 #include <cmath>
+#include <stdexcept>
 
 namespace cartwheel {
 
@@ -30,6 +31,11 @@ LevelResidual<Dim>::LevelResidual(const FlowLevel<Dim>& level, const Gas& gas,
     : m_level(level), m_gas(gas), m_scheme(scheme), m_boundary(boundary),
       m_slots(make_flux_slots(level)), m_primitive(level.cell_count()),
       m_slot_flux(m_slots.total()) {
+    if (scheme.order == 2 && (level.face_centroid.size() != level.face_count() ||
+                              level.boundary_centroid.size() != level.boundary_count() ||
+                              level.wall_centroid.size() != level.wall_count()))
+        throw std::invalid_argument("LevelResidual: a second-order scheme on a level without "
+                                    "its face centroids (release_reconstruction_points)");
     if (scheme.order == 2)
         m_reconstruction =
             std::make_unique<Reconstruction>(level, scheme.limiter == Limiter::van_albada);
@@ -76,6 +82,14 @@ template <int Dim> void LevelResidual<Dim>::update_reconstruction_now() {
 }
 
 template <int Dim>
+Primitive<Dim> LevelResidual<Dim>::cell_face_state(std::size_t cell,
+                                                   const std::vector<Vec<Dim>>& centroids,
+                                                   std::size_t k) const {
+    if (!m_reconstruction) return to_primitive<Dim>(m_primitive[cell]);
+    return positive(cell, face_value(cell, centroids[k]));
+}
+
+template <int Dim>
 Primitive<Dim> LevelResidual<Dim>::positive(std::size_t cell, PrimitiveVector<Dim> v) const {
     if (!(v[0] > 0.0) || !(v[Dim + 1] > 0.0)) {
         m_fallbacks.fetch_add(1, std::memory_order_relaxed);
@@ -108,20 +122,24 @@ template <int Dim> void LevelResidual<Dim>::residual(const std::vector<State>& q
                     const Vec<Dim>& area = L.face_area[s];
                     const double a = area.norm();
                     const Vec<Dim> n = area / a;
-                    const Vec<Dim>& x = L.face_centroid[s];
+                    Primitive<Dim> left, right;
+                    if (m_reconstruction) {
+                        const Vec<Dim>& x = L.face_centroid[s];
+                        left = positive(owner, face_value(owner, neighbour, x));
+                        right = positive(neighbour, face_value(neighbour, owner, x));
+                    } else {
+                        left = to_primitive<Dim>(m_primitive[owner]);
+                        right = to_primitive<Dim>(m_primitive[neighbour]);
+                    }
                     m_slot_flux[s] =
-                        a * numerical_flux<Dim>(
-                                m_scheme.flux, m_gas,
-                                positive(owner, face_value(owner, neighbour, x)),
-                                positive(neighbour, face_value(neighbour, owner, x)), n, 0.0);
+                        a * numerical_flux<Dim>(m_scheme.flux, m_gas, left, right, n, 0.0);
                 } else if (s < first_wall) {
                     const std::size_t b = s - first_boundary;
                     const auto cell = static_cast<std::size_t>(L.boundary_cell[b]);
                     const Vec<Dim>& area = L.boundary_area[b];
                     const double a = area.norm();
                     const Vec<Dim> n = area / a;
-                    const Primitive<Dim> inside =
-                        positive(cell, face_value(cell, L.boundary_centroid[b]));
+                    const Primitive<Dim> inside = cell_face_state(cell, L.boundary_centroid, b);
                     const Primitive<Dim> ghost =
                         m_boundary.symmetry[L.boundary_side[b]]
                             ? wall_ghost_state<Dim>(inside, n, Vec<Dim>::Zero())
@@ -138,8 +156,7 @@ template <int Dim> void LevelResidual<Dim>::residual(const std::vector<State>& q
                         continue;
                     }
                     const Vec<Dim> n = area / a;
-                    const Primitive<Dim> inside =
-                        positive(cell, face_value(cell, L.wall_centroid[w]));
+                    const Primitive<Dim> inside = cell_face_state(cell, L.wall_centroid, w);
                     const Primitive<Dim> ghost = wall_ghost_state<Dim>(inside, n, Vec<Dim>::Zero());
                     m_slot_flux[s] =
                         a * numerical_flux<Dim>(m_scheme.flux, m_gas, inside, ghost, n, 0.0);

@@ -48,7 +48,8 @@ template <int Dim> class LevelResidual {
   public:
     using State = Conserved<Dim>;
 
-    /// Keeps a reference to `level` (which must outlive this object).
+    /// Keeps a reference to `level` (which must outlive this object). A second-order scheme
+    /// needs the level's face, boundary and wall centroids (std::invalid_argument if freed).
     LevelResidual(const FlowLevel<Dim>& level, const Gas& gas, const SpatialScheme& scheme,
                   const BoundaryData<Dim>& boundary);
     ~LevelResidual();
@@ -85,6 +86,10 @@ template <int Dim> class LevelResidual {
     PrimitiveVector<Dim> face_value(std::size_t cell, const Vec<Dim>& at) const;
     /// The same on an interior face whose other cell is `across` (van Albada's edge form).
     PrimitiveVector<Dim> face_value(std::size_t cell, std::size_t across, const Vec<Dim>& at) const;
+    /// The state of `cell` at the boundary face or wall `k` whose centroids are `centroids`
+    /// (reconstructed and positive at second order; the cell value at first order).
+    Primitive<Dim> cell_face_state(std::size_t cell, const std::vector<Vec<Dim>>& centroids,
+                                   std::size_t k) const;
     /// `v` if its density and pressure are positive, else the cell's own value (counted).
     Primitive<Dim> positive(std::size_t cell, PrimitiveVector<Dim> v) const;
     void update_reconstruction_now();

@@ -17,6 +17,8 @@
 ///   sum to zero (to round-off).
 /// - parent[i] is the cell of the next coarser level that contains cell i (empty on the
 ///   coarsest level).
+/// - On the fine level a cell is a control volume: one mesh cell, or several when small cut
+///   cells are merged into a neighbour (control_volume maps mesh cells to them).
 /// Lengths in geometry units; volumes are areas in 2D.
 
 #include "common/core/vec.hpp"
@@ -52,6 +54,15 @@ template <int Dim> struct FlowLevel {
 
     /// Cell of the next coarser level containing each cell (empty on the coarsest).
     std::vector<std::int32_t> parent;
+
+    /// Fine level only: per cell of the mesh, the control volume (cell of this level) it is
+    /// solved in; empty when they are one and the same (no small-cell merging,
+    /// small_cell_merging.hpp).
+    std::vector<std::int32_t> control_volume;
+    /// The control volume of mesh cell `i`.
+    std::size_t control_volume_of(std::size_t i) const {
+        return control_volume.empty() ? i : static_cast<std::size_t>(control_volume[i]);
+    }
 
     std::size_t cell_count() const { return volume.size(); }
     std::size_t face_count() const { return face_cells.size(); }

@@ -1,10 +1,15 @@
 #include "solver/mesh/flow_levels.hpp"
 
+#include "solver/mesh/small_cell_merging.hpp"
+
+#include <spdlog/spdlog.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <numeric>
 #include <stdexcept>
+#include <type_traits>
 #include <utility>
 
 namespace cartwheel {
@@ -163,15 +168,64 @@ template <int Dim> FlowLevel<Dim> coarse_level(const FlowLevel<Dim>& fine,
     return level;
 }
 
+/// The coarse levels over a merged fine level: the mesher's parent maps, applied to each merged
+/// volume's representative, with the coarse cells that keep children renumbered in order and
+/// their volumes summed from them.
+template <int Dim> void add_coarse_levels_over_merged(const CartesianMesh<Dim>& mesh, int count,
+                                                      const CellMerging& merging,
+                                                      std::vector<FlowLevel<Dim>>& levels) {
+    // Per cell of the last level built: its index in the mesher's numbering of that level.
+    std::vector<std::int32_t> stored_index = merging.representative;
+    for (int k = 1; k < count; ++k) {
+        const auto& stored_parent = mesh.parent[static_cast<std::size_t>(k - 1)];
+        const std::size_t stored_cells = mesh.coarse_volume[static_cast<std::size_t>(k - 1)].size();
+        FlowLevel<Dim>& below = levels.back();
+        const auto stored_parent_of = [&](std::size_t i) {
+            return static_cast<std::size_t>(
+                stored_parent[static_cast<std::size_t>(stored_index[i])]);
+        };
+        std::vector<std::int32_t> renumbered(stored_cells, -1), next_stored;
+        for (std::size_t i = 0; i < below.cell_count(); ++i) renumbered[stored_parent_of(i)] = 0;
+        for (std::size_t p = 0; p < stored_cells; ++p)
+            if (renumbered[p] == 0) {
+                renumbered[p] = static_cast<std::int32_t>(next_stored.size());
+                next_stored.push_back(static_cast<std::int32_t>(p));
+            }
+        std::vector<std::int32_t> parent(below.cell_count());
+        std::vector<double> volume(next_stored.size(), 0.0);
+        for (std::size_t i = 0; i < below.cell_count(); ++i) {
+            parent[i] = renumbered[stored_parent_of(i)];
+            volume[static_cast<std::size_t>(parent[i])] += below.volume[i];
+        }
+        if (static_cast<double>(volume.size()) > max_coarsening_ratio * below.cell_count()) break;
+        below.parent = parent;
+        levels.push_back(coarse_level(below, parent, volume));
+        stored_index = std::move(next_stored);
+    }
+}
+
 } // namespace
 
-template <int Dim>
-std::vector<FlowLevel<Dim>> make_flow_levels(const CartesianMesh<Dim>& mesh, int max_levels) {
+template <int Dim> std::vector<FlowLevel<Dim>>
+make_flow_levels(const CartesianMesh<Dim>& mesh, int max_levels, double merge_fraction) {
     const int stored = 1 + static_cast<int>(mesh.parent.size());
     const int count = max_levels <= 0 ? stored : std::min(max_levels, stored);
     std::vector<FlowLevel<Dim>> levels;
     levels.reserve(static_cast<std::size_t>(count));
     levels.push_back(fine_level(mesh));
+    if (merge_fraction > 0.0) {
+        const CellMerging merging = small_cell_merging(mesh, levels.front(), merge_fraction);
+        spdlog::info("small-cell merging: {} cut cells below {:g} of their leaf box ({} without "
+                     "an interior face); {} cells merged into neighbours, {} control volumes, {} "
+                     "still below the fraction",
+                     merging.small_cells, merge_fraction, merging.isolated, merging.merged_cells,
+                     mesh.cell_count() - merging.merged_cells, merging.small_volumes);
+        if (merging.merged_cells > 0) {
+            levels.front() = merge_cells(std::move(levels.front()), merging);
+            add_coarse_levels_over_merged(mesh, count, merging, levels);
+            return levels;
+        }
+    }
     for (int k = 1; k < count; ++k) {
         // A level that barely coarsens (agglomeration stalls where siblings are already merged
         // or cut apart) costs a W-cycle more than it gives: stop there.
@@ -208,8 +262,17 @@ template <int Dim> double worst_closure(const FlowLevel<Dim>& level) {
     return worst;
 }
 
-template std::vector<FlowLevel<2>> make_flow_levels(const CartesianMesh<2>&, int);
-template std::vector<FlowLevel<3>> make_flow_levels(const CartesianMesh<3>&, int);
+template <int Dim> void release_reconstruction_points(FlowLevel<Dim>& level) {
+    auto drop = [](auto& v) { std::remove_reference_t<decltype(v)>().swap(v); };
+    drop(level.face_centroid);
+    drop(level.boundary_centroid);
+    drop(level.wall_centroid);
+}
+
+template void release_reconstruction_points(FlowLevel<2>&);
+template void release_reconstruction_points(FlowLevel<3>&);
+template std::vector<FlowLevel<2>> make_flow_levels(const CartesianMesh<2>&, int, double);
+template std::vector<FlowLevel<3>> make_flow_levels(const CartesianMesh<3>&, int, double);
 template double worst_closure(const FlowLevel<2>&);
 template double worst_closure(const FlowLevel<3>&);
 

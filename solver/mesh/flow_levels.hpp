@@ -19,8 +19,17 @@ inline constexpr double max_coarsening_ratio = 0.7;
 
 /// Builds up to `max_levels` levels (0: every level the mesh stores; at least the fine one),
 /// stopping before a level that keeps more than max_coarsening_ratio of the cells below it.
-template <int Dim>
-std::vector<FlowLevel<Dim>> make_flow_levels(const CartesianMesh<Dim>& mesh, int max_levels = 0);
+/// With `merge_fraction` > 0 the fine level's control volumes merge the cut cells smaller than
+/// that fraction of their leaf box into a neighbour (small_cell_merging.hpp); a merged volume
+/// takes its representative's coarse cell, and a coarse cell left without children is
+/// dropped.
+template <int Dim> std::vector<FlowLevel<Dim>>
+make_flow_levels(const CartesianMesh<Dim>& mesh, int max_levels = 0, double merge_fraction = 0.0);
+
+/// Frees the face, boundary-face and wall centroids of `level`, which only a second-order
+/// reconstruction reads: the multigrid's coarse levels are solved at first order (Multigrid).
+/// About 20 B per fine cell of a 3D mesh.
+template <int Dim> void release_reconstruction_points(FlowLevel<Dim>& level);
 
 /// Largest |sum of outward area vectors| over the cells of `level`, divided by the cell's
 /// total face area: the closure defect (0 up to round-off on a valid mesh).

@@ -81,8 +81,10 @@ std::vector<std::int64_t> facet_cells(const CartesianMesh<Dim>& mesh, const Flow
     for (std::uint8_t l : mesh.level) finest = std::max(finest, int{l});
     const double nudge = 1e-3 * grid.cell_size(finest).minCoeff();
 
-    // Squared distance from `x` to the nearest wall piece centroid of cell `c` (max if none).
-    auto nearest_wall_distance = [&](std::size_t c, const Vec<Dim>& x) {
+    // Squared distance from `x` to the nearest wall piece centroid of the control volume of
+    // mesh cell `i` (max if none).
+    auto nearest_wall_distance = [&](std::size_t i, const Vec<Dim>& x) {
+        const std::size_t c = fine.control_volume_of(i);
         double best = std::numeric_limits<double>::max();
         for (std::size_t k = walls.offset[c]; k < walls.offset[c + 1]; ++k)
             best = std::min(best, (fine.wall_centroid[walls.wall[k]] - x).squaredNorm());
@@ -137,6 +139,9 @@ std::vector<std::int64_t> facet_cells(const CartesianMesh<Dim>& mesh, const Flow
                 c = static_cast<std::int64_t>(range.first);
         cell[f] = c;
     }
+    for (std::int64_t& c : cell) // mesh cells to their control volumes
+        if (c >= 0)
+            c = static_cast<std::int64_t>(fine.control_volume_of(static_cast<std::size_t>(c)));
     return cell;
 }
 
@@ -146,7 +151,8 @@ void write_solution_vtu(const std::filesystem::path& path, const CartesianMesh<D
                         const Primitive<Dim>& freestream, const std::vector<Conserved<Dim>>& q,
                         const std::vector<Conserved<Dim>>& r) {
     const std::size_t n = mesh.cell_count();
-    if (fine.cell_count() != n || q.size() != n || r.size() != n)
+    if (q.size() != fine.cell_count() || r.size() != fine.cell_count() ||
+        (fine.control_volume.empty() ? fine.cell_count() != n : fine.control_volume.size() != n))
         throw std::invalid_argument("write_solution_vtu: mesh, level and state sizes differ");
     std::vector<Coords<Dim>> lo, hi;
     cell_boxes<Dim>(mesh, lo, hi);
@@ -172,7 +178,8 @@ void write_solution_vtu(const std::filesystem::path& path, const CartesianMesh<D
     const double s_inf = gas.entropy(freestream);
     constexpr double nan = std::numeric_limits<double>::quiet_NaN();
     for (std::size_t i = 0; i < n; ++i) {
-        const Primitive<Dim> w = gas.primitive<Dim>(q[i]);
+        const std::size_t c = fine.control_volume_of(i); // a merged cell shows its volume's values
+        const Primitive<Dim> w = gas.primitive<Dim>(q[c]);
         const bool physical = w.rho > 0.0 && w.p > 0.0;
         fields[density].values[i] = w.rho;
         for (int d = 0; d < Dim; ++d)
@@ -184,7 +191,7 @@ void write_solution_vtu(const std::filesystem::path& path, const CartesianMesh<D
         fields[level].values[i] = mesh.level[i];
         fields[region].values[i] = mesh.region[i];
         fields[cut].values[i] = (mesh.flags[i] & cell_cut) ? 1.0 : 0.0;
-        fields[residual].values[i] = r[i][0] / fine.volume[i];
+        fields[residual].values[i] = r[c][0] / fine.volume[c];
     }
     write_box_cells_vtu<Dim>(path, lo, hi, fields);
 }
@@ -194,10 +201,12 @@ template <int Dim> void write_surface_cp_vtp(const std::filesystem::path& path,
                                              const Primitive<Dim>& freestream,
                                              const std::vector<std::int64_t>& facet_cell,
                                              const std::vector<double>& wall_pressure) {
-    if (wall_pressure.size() != mesh.cell_count() ||
-        facet_cell.size() != mesh.wetted_surface.facet_count())
-        throw std::invalid_argument("write_surface_cp_vtp: one wall pressure per cell and one "
-                                    "cell per facet expected");
+    if (facet_cell.size() != mesh.wetted_surface.facet_count() ||
+        std::any_of(facet_cell.begin(), facet_cell.end(), [&](std::int64_t c) {
+            return c >= static_cast<std::int64_t>(wall_pressure.size());
+        }))
+        throw std::invalid_argument("write_surface_cp_vtp: one control volume (with a wall "
+                                    "pressure) per facet expected");
     const double q_inf = 0.5 * freestream.rho * freestream.u.squaredNorm();
     FacetField cp{"cp", 1, {}}, pressure{"pressure", 1, {}}, source{"cell", 1, {}};
     for (std::int64_t c : facet_cell) {

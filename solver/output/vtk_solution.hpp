@@ -39,12 +39,14 @@ namespace cartwheel {
 template <int Dim> std::vector<double> wall_pressures(const LevelResidual<Dim>& fine,
                                                       const std::vector<Conserved<Dim>>& q);
 
-/// Per facet of `mesh.wetted_surface`: the control volume whose wall pressure it takes (see
-/// above), or -1 if none contains its centroid (a facet outside the mesh's fluid leaves).
+/// Per facet of `mesh.wetted_surface`: the control volume (cell of `fine`) whose wall pressure
+/// it takes (see above), or -1 if none contains its centroid (a facet outside the mesh's fluid
+/// leaves).
 template <int Dim>
 std::vector<std::int64_t> facet_cells(const CartesianMesh<Dim>& mesh, const FlowLevel<Dim>& fine);
 
-/// Writes the volume .vtu of state `q` on `mesh` (its fine level `fine`) with cell arrays
+/// Writes the volume .vtu of state `q` (per control volume of `fine`, the fine level of `mesh`;
+/// a mesh cell merged into a neighbour's volume shows that volume's values) with cell arrays
 /// density, velocity (3 components), pressure, mach, cp, entropy_error, level, region, cut
 /// (1 for cut cells), residual (density residual of `r` divided by the volume). Atomic;
 /// throws InputError if the file cannot be written.

@@ -114,9 +114,11 @@ template <int Dim> SteadyReport solve_steady_on(const Case& c, const CartesianMe
         return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     };
     const Gas gas{c.freestream.gamma};
-    const std::vector<FlowLevel<Dim>> levels = make_flow_levels(
-        mesh, options.multigrid_levels >= 0 ? options.multigrid_levels : c.solver.multigrid_levels);
+    std::vector<FlowLevel<Dim>> levels = make_flow_levels(
+        mesh, options.multigrid_levels >= 0 ? options.multigrid_levels : c.solver.multigrid_levels,
+        c.solver.small_cell_fraction);
     if (releasable) release_flow_geometry(*releasable);
+    for (std::size_t k = 1; k < levels.size(); ++k) release_reconstruction_points(levels[k]);
     const BoundaryData<Dim> boundary = boundary_data_of<Dim>(c, gas);
     // Held by pointer so that its working memory can be freed before the final snapshot.
     auto multigrid = std::make_unique<Multigrid<Dim>>(

@@ -14,3 +14,6 @@ cartwheel_add_test(NAME test_naca0012 SOURCES test_naca0012.cpp LABELS validatio
 cartwheel_add_test(NAME test_vtk_solution SOURCES test_vtk_solution.cpp LABELS unit LIBRARIES cartwheel::solver cartwheel::mesher ${VTK_LIBRARIES})
 cartwheel_add_test(NAME test_multigrid SOURCES test_multigrid.cpp LABELS verification
                    LIBRARIES cartwheel::solver cartwheel::mesher TIMEOUT 900)
+# small cut cells merged into neighbours (solver/mesh/small_cell_merging)
+cartwheel_add_test(NAME test_small_cell_merging SOURCES test_small_cell_merging.cpp LABELS unit verification
+                   LIBRARIES cartwheel::solver cartwheel::mesher)

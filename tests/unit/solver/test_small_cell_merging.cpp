@@ -1,0 +1,165 @@
+// Small-cell merging (solver/mesh/small_cell_merging.hpp) on meshes built by the mesher: which
+// cells merge, that the merged fine level and the coarse levels over it keep volumes and
+// closure, that no merging leaves the levels as they were, and the steady solver end to end
+// with merging (a converged wedge plateau, the VTK output per mesh cell).
+#include "common/mesh/grid.hpp"
+#include "solver/mesh/flow_levels.hpp"
+#include "solver/mesh/small_cell_merging.hpp"
+#include "solver/steady/steady_solver.hpp"
+#include "tests/unit/solver/solver_case.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+#include <numeric>
+
+namespace cartwheel {
+namespace {
+
+using test::mesh_of;
+using test::solver_case;
+
+const char* wedge_text(double fraction) {
+    static std::string text;
+    text = R"(
+[case]
+name = "wedge-merge"
+dimension = 2
+[geometry]
+max_level = 7
+[[geometry.part]]
+shape = "wedge"
+apex = [0.013, 0.0]
+half_angle = 15.0
+length = 1.0
+segments = 64
+[domain]
+lo = [-0.5, -1.0]
+hi = [1.5, 1.0]
+root_cells = [2, 2]
+base_level = 6
+[freestream]
+mach = 2.0
+[reference]
+length = 1.0
+area = 1.0
+moment_centre = [0.0, 0.0]
+[solver]
+small_cell_fraction = )" +
+           std::to_string(fraction) +
+           R"(
+[time]
+cycles = 400
+residual_drop = 6.0
+)";
+    return text.c_str();
+}
+
+double box_volume(const CartesianMesh<2>& mesh, std::size_t i) {
+    return grid_of(mesh).cell_size(mesh.level[i]).prod();
+}
+
+TEST(SmallCellMerging, MergesTheSmallCutCellsAndKeepsVolumesAndClosure) {
+    const Case c = solver_case("merge_wedge", wedge_text(0.1));
+    const CartesianMesh<2> mesh = mesh_of<2>(c, 4);
+    const std::vector<FlowLevel<2>> plain = make_flow_levels(mesh, 4);
+    const std::vector<FlowLevel<2>> merged = make_flow_levels(mesh, 4, 0.1);
+    const FlowLevel<2>& fine = merged[0];
+    ASSERT_EQ(fine.control_volume.size(), mesh.cell_count());
+
+    std::size_t small = 0;
+    std::map<std::int32_t, std::vector<std::size_t>> members;
+    for (std::size_t i = 0; i < mesh.cell_count(); ++i) {
+        members[fine.control_volume[i]].push_back(i);
+        small += (mesh.flags[i] & cell_cut) && mesh.volume[i] < 0.1 * box_volume(mesh, i);
+    }
+    ASSERT_GT(small, 5u) << "the test mesh has too few small cut cells";
+    EXPECT_EQ(members.size(), fine.cell_count());
+    EXPECT_LE(fine.cell_count(), mesh.cell_count() - small / 2); // clusters may join in pairs
+    for (const auto& [cv, cells] : members) {
+        double v = 0.0;
+        bool large_member = false;
+        for (std::size_t i : cells) {
+            v += mesh.volume[i];
+            const bool is_small =
+                (mesh.flags[i] & cell_cut) && mesh.volume[i] < 0.1 * box_volume(mesh, i);
+            large_member = large_member || !is_small;
+            // A small cell never stays alone (each has an interior face here).
+            if (is_small) {
+                EXPECT_GT(cells.size(), 1u) << "small cell " << i << " not merged";
+            }
+        }
+        EXPECT_TRUE(large_member) << "control volume " << cv << " holds only small cells";
+        EXPECT_NEAR(fine.volume[static_cast<std::size_t>(cv)], v, 1e-15);
+    }
+    EXPECT_NEAR(std::accumulate(fine.volume.begin(), fine.volume.end(), 0.0),
+                std::accumulate(plain[0].volume.begin(), plain[0].volume.end(), 0.0), 1e-12);
+    // Walls and box faces are all kept; faces inside a merged volume dropped.
+    EXPECT_EQ(fine.wall_count(), plain[0].wall_count());
+    EXPECT_EQ(fine.boundary_count(), plain[0].boundary_count());
+    EXPECT_LT(fine.face_count(), plain[0].face_count());
+
+    // Every level closes; the coarse levels hold their children's volumes, and none is empty.
+    ASSERT_GE(merged.size(), 2u);
+    for (std::size_t k = 0; k < merged.size(); ++k) {
+        EXPECT_LT(worst_closure(merged[k]), 1e-12) << "level " << k;
+        if (k + 1 == merged.size()) break;
+        std::vector<double> sum(merged[k + 1].cell_count(), 0.0);
+        ASSERT_EQ(merged[k].parent.size(), merged[k].cell_count());
+        for (std::size_t i = 0; i < merged[k].cell_count(); ++i)
+            sum[static_cast<std::size_t>(merged[k].parent[i])] += merged[k].volume[i];
+        for (std::size_t p = 0; p < sum.size(); ++p) {
+            EXPECT_GT(sum[p], 0.0) << "level " << k + 1 << " cell " << p << " has no children";
+            EXPECT_NEAR(merged[k + 1].volume[p], sum[p], 1e-14 * std::max(1.0, sum[p]));
+        }
+    }
+}
+
+TEST(SmallCellMerging, FractionZeroChangesNothing) {
+    const Case c = solver_case("merge_none", wedge_text(0.0));
+    const CartesianMesh<2> mesh = mesh_of<2>(c, 3);
+    const auto a = make_flow_levels(mesh, 3);
+    const auto b = make_flow_levels(mesh, 3, 0.0);
+    const FlowLevel<2> raw = a[0];
+    EXPECT_TRUE(small_cell_merging(mesh, raw, 0.0).control_volume.empty());
+    ASSERT_EQ(a.size(), b.size());
+    for (std::size_t k = 0; k < a.size(); ++k) {
+        EXPECT_TRUE(b[k].control_volume.empty());
+        EXPECT_EQ(a[k].volume, b[k].volume);
+        EXPECT_EQ(a[k].face_cells, b[k].face_cells);
+        EXPECT_EQ(a[k].parent, b[k].parent);
+    }
+    EXPECT_THROW((void)small_cell_merging(mesh, raw, -0.1), std::invalid_argument);
+}
+
+TEST(SmallCellMerging, WedgeConvergesToThePlateauAndWritesEveryMeshCell) {
+    const Case c = solver_case("merge_wedge_solve", wedge_text(0.1));
+    const CartesianMesh<2> mesh = mesh_of<2>(c);
+    SteadyOptions options;
+    options.output_folder = test::scratch_dir("merge_wedge_solve") / "out";
+    std::vector<Conserved<2>> q;
+    const SteadyReport report = solve_steady<2>(c, mesh, options, &q);
+    EXPECT_TRUE(report.converged) << report.orders << " orders in " << report.cycles;
+    const auto levels = make_flow_levels(mesh, 1, 0.1);
+    ASSERT_EQ(q.size(), levels[0].cell_count());
+    ASSERT_LT(q.size(), mesh.cell_count());
+    // The plateau pressure of the upper face (30% to 80% of its length), wall-area weighted:
+    // 2.1947 p_inf (oblique shock, M 2, 15 deg), as without merging (test_steady).
+    const Gas gas{1.4};
+    double p_sum = 0.0, a_sum = 0.0;
+    for (std::size_t w = 0; w < levels[0].wall_count(); ++w) {
+        const Vec2& x = levels[0].wall_centroid[w];
+        if (!(levels[0].wall_area[w].y() < 0.0) || x.x() < 0.3 || x.x() > 0.8) continue;
+        const double p = gas.primitive<2>(q[static_cast<std::size_t>(levels[0].wall_cell[w])]).p;
+        p_sum += p * levels[0].wall_area[w].norm();
+        a_sum += levels[0].wall_area[w].norm();
+    }
+    ASSERT_GT(a_sum, 0.0);
+    EXPECT_NEAR(p_sum / a_sum / (1.0 / 1.4), 2.1947, 0.005 * 2.1947);
+    EXPECT_TRUE(std::filesystem::exists(options.output_folder / "solution.vtu"));
+    EXPECT_TRUE(std::filesystem::exists(options.output_folder / "surface.vtp"));
+}
+
+} // namespace
+} // namespace cartwheel
