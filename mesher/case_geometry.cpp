@@ -1,5 +1,7 @@
 #include "mesher/case_geometry.hpp"
 
+#include <cmath>
+
 #include "common/core/error.hpp"
 #include "common/geometry/surface_io.hpp"
 #include "common/shapes/transform.hpp"
@@ -27,9 +29,11 @@ double step_time(const Case& c, std::int64_t step) {
 }
 
 bool StepPlacement::same_position(const StepPlacement& other) const {
-    // Plain comparison: 0.0 and -0.0 turn nothing (rotations skip a zero angle, and a 2D turn
-    // by -0.0 gives the same coordinates), so they are the same position.
-    return canard_deg == other.canard_deg && pitch_deg == other.pitch_deg;
+    const auto close = [](const std::optional<double>& a, const std::optional<double>& b) {
+        return a.has_value() == b.has_value() &&
+               (!a || std::abs(*a - *b) <= position_tolerance_deg);
+    };
+    return close(canard_deg, other.canard_deg) && close(pitch_deg, other.pitch_deg);
 }
 
 StepPlacement step_placement(const Case& c, std::int64_t step) {

@@ -17,6 +17,12 @@
 
 namespace cartwheel {
 
+/// Placements whose angles agree to within this (degrees) are one position and share a mesh.
+/// 1e-9 deg moves an RM-1 canard tip by 1e-11 D, far below the surface's own float precision,
+/// while the dither schedule's reversal and second ramp pass the first ramp's angles only up to
+/// a few ulps: grouped bitwise, schedule 1 would need 49 meshes instead of 22.
+inline constexpr double position_tolerance_deg = 1e-9;
+
 /// What the motion moves at one step, relative to the geometry as given (frames and signs:
 /// common/motion/frames.hpp). The one place these angles are computed: the mesher places the
 /// components with them and the step plan (step_plan.hpp) groups steps by them, so equal
@@ -26,7 +32,8 @@ struct StepPlacement {
     double time_s = 0.0;              ///< step_time(c, step)
     std::optional<double> canard_deg; ///< delta(t_n) of the canards, when the case has canards
     std::optional<double> pitch_deg;  ///< alpha(t_n) of a relative pitching, degrees
-    /// True if the two placements are equal (then so are the surfaces of their steps).
+    /// True if the two placements are one position: each angle present in both or in neither,
+    /// and equal to within position_tolerance_deg.
     bool same_position(const StepPlacement& other) const;
 };
 

@@ -89,22 +89,34 @@ StepPlan make_step_plan(const Case& c) {
     plan.steps.reserve(static_cast<std::size_t>(count));
     for (std::int64_t n = 0; n < count; ++n) plan.steps.push_back(step_placement(c, n));
 
-    // Group equal placements. A linear scan over the meshes found so far would be quadratic
-    // for a long non-periodic run; the placements are keyed by their angles instead (a map on
-    // the pair of optionals compares exactly as same_position does, -0.0 == 0.0 included).
-    using Key = std::pair<std::optional<double>, std::optional<double>>;
-    std::map<Key, std::int64_t> mesh_of;
+    // Group the steps of one position (same_position: angles within position_tolerance_deg of
+    // the mesh's first step). A linear scan over the meshes found so far would be quadratic for
+    // a long non-periodic run; the meshes are indexed by their first step's leading angle (the
+    // canards', else the pitch) and only those within the tolerance of a step's are compared.
+    const auto leading_angle = [](const StepPlacement& p) {
+        return p.canard_deg ? *p.canard_deg : p.pitch_deg ? *p.pitch_deg : 0.0;
+    };
+    std::multimap<double, std::int64_t> mesh_at_angle;
     for (const StepPlacement& p : plan.steps) {
-        const Key key{p.canard_deg ? std::optional<double>(*p.canard_deg + 0.0) : std::nullopt,
-                      p.pitch_deg ? std::optional<double>(*p.pitch_deg + 0.0) : std::nullopt};
-        auto [it, inserted] =
-            mesh_of.try_emplace(key, static_cast<std::int64_t>(plan.mesh_step.size()));
-        if (inserted) {
+        const double angle = leading_angle(p);
+        std::int64_t mesh = -1;
+        for (auto it = mesh_at_angle.lower_bound(angle - position_tolerance_deg);
+             it != mesh_at_angle.end() && it->first <= angle + position_tolerance_deg; ++it) {
+            const auto first =
+                static_cast<std::size_t>(plan.mesh_step[static_cast<std::size_t>(it->second)]);
+            if (p.same_position(plan.steps[first])) {
+                mesh = it->second;
+                break;
+            }
+        }
+        if (mesh < 0) {
+            mesh = static_cast<std::int64_t>(plan.mesh_step.size());
+            mesh_at_angle.emplace(angle, mesh);
             plan.mesh_step.push_back(p.step);
             plan.mesh_uses.push_back(0);
         }
-        plan.step_mesh.push_back(it->second);
-        ++plan.mesh_uses[static_cast<std::size_t>(it->second)];
+        plan.step_mesh.push_back(mesh);
+        ++plan.mesh_uses[static_cast<std::size_t>(mesh)];
     }
     for (std::size_t m = 1; m < plan.mesh_uses.size(); ++m)
         if (plan.mesh_uses[m] > plan.mesh_uses[static_cast<std::size_t>(plan.base_mesh)])

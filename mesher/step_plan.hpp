@@ -16,9 +16,11 @@
 /// Placements. A step's placement is what the mesher moves at that step: the canard deflection
 /// delta(t_n) (degrees) for every canard component, the relative pitch angle alpha(t_n)
 /// (degrees) of the relatively pitching components: step_placement (case_geometry.hpp), the
-/// very function assemble_case_surface places the components with, so two
-/// steps whose placements compare equal get bit-identical surfaces, hence identical meshes:
-/// they share one mesh, built at the first of them (its *representative step*).
+/// very function assemble_case_surface places the components with. Steps of one position
+/// (StepPlacement::same_position: angles equal to within position_tolerance_deg, 1e-9 deg)
+/// share one mesh, built at the first of them (its *representative step*); the others differ
+/// from it by rounding only (the reversal of schedule 1 reaches the ramp's angles to a few
+/// ulps), far below what the mesh resolves.
 ///
 /// Operators. Every consecutive pair of steps whose meshes differ needs an operator; a pair
 /// mapping a mesh to itself needs none (identity steps store nothing). Pairs between the same

@@ -198,11 +198,17 @@ TEST(Pipeline, Schedule1PlanCountsTheDistinctDeflections) {
     const Shell r = sh(test::program("mesher").string() + " -q plan " + file.string() + " -o " +
                        (dir / "steps.mk").string());
     ASSERT_EQ(r.status, 0) << r.out;
-    // Independently, from the motion library: the distinct delta(t_n) over one revolution.
+    // Independently, from the motion library: the distinct delta(t_n) over one revolution,
+    // values within position_tolerance_deg (1e-9 deg) of the previous one counted once.
     const Case c = load_case(file);
-    std::set<double> distinct;
+    std::vector<double> deflections;
     for (int n = 0; n < 360; ++n)
-        distinct.insert(c.motion.canards->motion.deflection_deg(n * *c.time.dt_s) + 0.0);
+        deflections.push_back(c.motion.canards->motion.deflection_deg(n * *c.time.dt_s));
+    std::sort(deflections.begin(), deflections.end());
+    std::vector<double> distinct{deflections.front()};
+    for (double d : deflections)
+        if (d - distinct.back() > 1e-9) distinct.push_back(d);
+    EXPECT_EQ(distinct.size(), 22u);
     EXPECT_EQ(make_words(dir / "steps.mk", "PLAN_STEPS"), std::vector<std::string>{"360"});
     EXPECT_EQ(make_words(dir / "steps.mk", "PLAN_PERIODIC"), std::vector<std::string>{"yes"});
     EXPECT_EQ(make_words(dir / "steps.mk", "PLAN_UNIQUE_MESHES"),
@@ -220,7 +226,7 @@ TEST(Pipeline, AgardCt5MeshesAndRemapsOnePeriod) {
     EXPECT_EQ(make_words(dir / "out/steps.mk", "PLAN_STEPS"), std::vector<std::string>{"72"});
     EXPECT_EQ(make_words(dir / "out/steps.mk", "PLAN_PERIODIC"), std::vector<std::string>{"yes"});
     const std::vector<fs::path> meshes = expect_products_whole<2>(dir);
-    EXPECT_GE(meshes.size(), 60u);
+    EXPECT_EQ(meshes.size(), 37u); // the up and down strokes share their angles' meshes
     // The airfoil moves through the fixed mesh: the quarter-period mesh differs from step 0's.
     // (stored whole or as differences from the base, DIFFERENCES: read either way)
     const CartesianMesh<2> a = read_step_mesh<2>(meshes.front()).mesh;
@@ -232,7 +238,7 @@ TEST(Pipeline, AgardCt5MeshesAndRemapsOnePeriod) {
     // conserves every total to round-off and refuses the meshes swapped.
     const PlanConservation c = check_plan_conservation<2>(dir);
     EXPECT_EQ(c.operators, make_words(dir / "out/steps.mk", "PLAN_OPERATORS").size());
-    EXPECT_GE(c.operators, 60u);
+    EXPECT_GE(c.operators, 36u);
     EXPECT_EQ(c.refused_swapped, c.operators);
     EXPECT_LT(c.worst, 1e-12) << "at " << c.worst_operator;
 

@@ -8,6 +8,7 @@
 #include "tests/support/fpe.hpp"
 #include "tests/support/test_paths.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <set>
@@ -44,6 +45,20 @@ fs::path edited_case(const fs::path& from, const std::string& scratch,
     const fs::path out = test::scratch_dir(scratch) / from.filename();
     std::ofstream(out) << s;
     return out;
+}
+
+/// The number of distinct values of `v`, values within `tolerance` of the smallest of their
+/// group counted once (sorted, greedy).
+std::size_t distinct_within(std::vector<double> v, double tolerance) {
+    std::sort(v.begin(), v.end());
+    std::size_t groups = 0;
+    double start = 0.0;
+    for (std::size_t i = 0; i < v.size(); ++i)
+        if (i == 0 || v[i] - start > tolerance) {
+            ++groups;
+            start = v[i];
+        }
+    return groups;
 }
 
 /// Checks the invariants every plan keeps, whatever the case.
@@ -90,14 +105,18 @@ TEST(StepPlan, Schedule1SharesTheHeldDeflections) {
     EXPECT_TRUE(plan.periodic);
     ASSERT_EQ(plan.steps.size(), 360u);
     EXPECT_EQ(plan.run_steps, 1080);
-    // Independently: the distinct deflections of the motion at t_n = n dt.
-    std::set<double> distinct;
-    for (int n = 0; n < 360; ++n)
-        distinct.insert(c.motion.canards->motion.deflection_deg(n * *c.time.dt_s) + 0.0);
-    EXPECT_EQ(plan.mesh_step.size(), distinct.size());
-    // The holds at +-15 make most steps identity steps: far fewer meshes than steps.
-    EXPECT_LT(plan.mesh_step.size(), 100u);
-    EXPECT_GT(plan.mesh_step.size(), 40u);
+    // Independently: the distinct deflections of the motion at t_n = n dt (to 1e-9 deg).
+    std::vector<double> deflections;
+    std::set<double> bitwise;
+    for (int n = 0; n < 360; ++n) {
+        deflections.push_back(c.motion.canards->motion.deflection_deg(n * *c.time.dt_s));
+        bitwise.insert(deflections.back() + 0.0);
+    }
+    EXPECT_EQ(plan.mesh_step.size(), distinct_within(deflections, position_tolerance_deg));
+    // The holds at +-15 make most steps identity steps: far fewer meshes than steps; the
+    // reversal reaches the first ramp's angles to a few ulps, so they share its meshes.
+    EXPECT_EQ(plan.mesh_step.size(), 22u);
+    EXPECT_EQ(bitwise.size(), 49u);
     // The base serves the most steps: the +15 hold (steps 0..55 and 256..359).
     EXPECT_EQ(*plan.steps[static_cast<std::size_t>(
                               plan.mesh_step[static_cast<std::size_t>(plan.base_mesh)])]
@@ -148,14 +167,17 @@ TEST(StepPlan, RelativePitchingGivesAMeshPerDistinctAngle) {
     expect_consistent(plan);
     EXPECT_TRUE(plan.periodic);
     ASSERT_EQ(plan.steps.size(), 72u);
-    std::set<double> distinct;
+    std::vector<double> angles;
     for (int n = 0; n < 72; ++n) {
         ASSERT_TRUE(plan.steps[static_cast<std::size_t>(n)].pitch_deg);
         EXPECT_FALSE(plan.steps[static_cast<std::size_t>(n)].canard_deg);
-        distinct.insert(c.motion.pitching->motion.alpha_deg(n * *c.time.dt_s) + 0.0);
+        angles.push_back(c.motion.pitching->motion.alpha_deg(n * *c.time.dt_s));
     }
-    EXPECT_EQ(plan.mesh_step.size(), distinct.size());
-    EXPECT_GE(plan.mesh_step.size(), 60u);
+    EXPECT_EQ(plan.mesh_step.size(), distinct_within(angles, position_tolerance_deg));
+    // alpha(t) = alpha_0 + alpha_1 sin(omega t): the steps of the up and down strokes at one
+    // angle (n and 36 - n, 36 + n and 72 - n) share a mesh: alpha_0 + alpha_1 {0,
+    // +-sin(2 pi k / 72), k = 1..18}, 37 meshes.
+    EXPECT_EQ(plan.mesh_step.size(), 37u);
     EXPECT_NEAR(*plan.steps[18].pitch_deg, 0.016 + 2.51, 1e-9); // a quarter period
 }
 
