@@ -108,11 +108,12 @@ template <int Dim> void Multigrid<Dim>::cycle_from(std::size_t k) {
     const bool coarsest = k + 1 == m_levels.size();
     const int steps = coarsest ? m_settings.coarsest_smoothing : m_settings.pre_smoothing;
     for (int s = 0; s < steps; ++s) smooth(k);
-    if (coarsest) {
-        evaluate_residual(k);
-        return;
-    }
-    evaluate_residual(k);
+    // The residual at the smoothed state, with the gradients and limiters of the last step's
+    // first stage (frozen, as in its later stages): at convergence the same R(Q), and the
+    // fine level's costliest part (the limiter) is not computed a third time per cycle.
+    L.residual->residual(L.q, L.r, false);
+    if (L.forced) for_cells(L.r.size(), [&](std::size_t i) { L.r[i] += L.forcing[i]; });
+    if (coarsest) return;
 
     // Restrict the state and the residual; the forcing makes the coarse problem reproduce the
     // fine residual at the restricted state.

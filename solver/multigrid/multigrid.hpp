@@ -62,8 +62,10 @@ template <int Dim> class Multigrid {
     std::vector<State>& solution(std::size_t k) { return m_levels[k].q; }
 
     /// One multigrid cycle starting on level `top` (0: the fine mesh). Afterwards
-    /// fine_residual() holds R(Q) + P of level `top` at the smoothed state, before the
-    /// coarse-grid correction (the figure a cycle is monitored by).
+    /// residual(top) holds R(Q) + P of level `top` at the smoothed state, before the
+    /// coarse-grid correction (the figure a cycle is monitored by), evaluated with the
+    /// gradients and limiters of the last smoothing step's first stage (frozen, as in that
+    /// step's later stages; the same R at convergence, one limiter pass fewer per cycle).
     void cycle(std::size_t top = 0);
     /// One smoothing step on level k (its forcing included).
     void smooth(std::size_t k);
