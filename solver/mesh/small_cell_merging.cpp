@@ -1,5 +1,6 @@
 #include "solver/mesh/small_cell_merging.hpp"
 
+#include "common/core/disjoint_sets.hpp"
 #include "common/mesh/grid.hpp"
 
 #include <algorithm>
@@ -7,25 +8,6 @@
 #include <stdexcept>
 
 namespace cartwheel {
-
-namespace {
-
-/// Union-find over cells, with path halving.
-struct DisjointSets {
-    explicit DisjointSets(std::size_t n) : up(n) { std::iota(up.begin(), up.end(), 0u); }
-    std::size_t find(std::size_t i) {
-        while (up[i] != i) i = up[i] = up[up[i]];
-        return i;
-    }
-    void join(std::size_t a, std::size_t b) {
-        a = find(a);
-        b = find(b);
-        if (a != b) up[std::max(a, b)] = std::min(a, b);
-    }
-    std::vector<std::size_t> up;
-};
-
-} // namespace
 
 template <int Dim> CellMerging small_cell_merging(const CartesianMesh<Dim>& mesh,
                                                   const FlowLevel<Dim>& fine, double fraction) {
@@ -63,21 +45,24 @@ template <int Dim> CellMerging small_cell_merging(const CartesianMesh<Dim>& mesh
     for (std::size_t i = 0; i < n; ++i) {
         m.small_cells += small[i] ? 1 : 0;
         m.isolated += small[i] && host[i] < 0 ? 1 : 0;
-        if (host[i] >= 0) sets.join(i, static_cast<std::size_t>(host[i]));
+        if (host[i] >= 0)
+            sets.unite(static_cast<std::int32_t>(i), static_cast<std::int32_t>(host[i]));
     }
 
+    const auto root_of = [&](std::size_t i) {
+        return static_cast<std::size_t>(sets.find(static_cast<std::int32_t>(i)));
+    };
     // Representative of each set: its largest cell (the lowest index among equals).
     std::vector<std::size_t> largest(n);
     std::iota(largest.begin(), largest.end(), 0u);
     for (std::size_t i = 0; i < n; ++i) {
-        const std::size_t root = sets.find(i);
-        std::size_t& best = largest[root];
+        std::size_t& best = largest[root_of(i)];
         if (mesh.volume[i] > mesh.volume[best] || (mesh.volume[i] == mesh.volume[best] && i < best))
             best = i;
     }
     std::vector<std::int32_t> index(n, -1);
     for (std::size_t i = 0; i < n; ++i)
-        if (largest[sets.find(i)] == i) {
+        if (largest[root_of(i)] == i) {
             index[i] = static_cast<std::int32_t>(m.representative.size());
             m.representative.push_back(static_cast<std::int32_t>(i));
         }
@@ -88,7 +73,7 @@ template <int Dim> CellMerging small_cell_merging(const CartesianMesh<Dim>& mesh
     m.control_volume.resize(n);
     std::vector<double> volume(m.representative.size(), 0.0);
     for (std::size_t i = 0; i < n; ++i) {
-        m.control_volume[i] = index[largest[sets.find(i)]];
+        m.control_volume[i] = index[largest[root_of(i)]];
         volume[static_cast<std::size_t>(m.control_volume[i])] += mesh.volume[i];
     }
     for (std::size_t c = 0; c < volume.size(); ++c) {
