@@ -20,40 +20,10 @@ namespace {
 using test::mesh_of;
 using test::solver_case;
 
-const char* wedge_text(double fraction) {
-    static std::string text;
-    text = R"(
-[case]
-name = "wedge-merge"
-dimension = 2
-[geometry]
-max_level = 7
-[[geometry.part]]
-shape = "wedge"
-apex = [0.013, 0.0]
-half_angle = 15.0
-length = 1.0
-segments = 64
-[domain]
-lo = [-0.5, -1.0]
-hi = [1.5, 1.0]
-root_cells = [2, 2]
-base_level = 6
-[freestream]
-mach = 2.0
-[reference]
-length = 1.0
-area = 1.0
-moment_centre = [0.0, 0.0]
-[solver]
-small_cell_fraction = )" +
-           std::to_string(fraction) +
-           R"(
-[time]
-cycles = 400
-residual_drop = 6.0
-)";
-    return text.c_str();
+/// The wedge of test_steady, its apex off the grid lines (more small cut cells), merging at
+/// `fraction`.
+std::string wedge_text(double fraction) {
+    return test::wedge_m2_text(0.013, "small_cell_fraction = " + std::to_string(fraction));
 }
 
 double box_volume(const CartesianMesh<2>& mesh, std::size_t i) {
@@ -144,19 +114,9 @@ TEST(SmallCellMerging, WedgeConvergesToThePlateauAndWritesEveryMeshCell) {
     const auto levels = make_flow_levels(mesh, 1, 0.1);
     ASSERT_EQ(q.size(), levels[0].cell_count());
     ASSERT_LT(q.size(), mesh.cell_count());
-    // The plateau pressure of the upper face (30% to 80% of its length), wall-area weighted:
-    // 2.1947 p_inf (oblique shock, M 2, 15 deg), as without merging (test_steady).
-    const Gas gas{1.4};
-    double p_sum = 0.0, a_sum = 0.0;
-    for (std::size_t w = 0; w < levels[0].wall_count(); ++w) {
-        const Vec2& x = levels[0].wall_centroid[w];
-        if (!(levels[0].wall_area[w].y() < 0.0) || x.x() < 0.3 || x.x() > 0.8) continue;
-        const double p = gas.primitive<2>(q[static_cast<std::size_t>(levels[0].wall_cell[w])]).p;
-        p_sum += p * levels[0].wall_area[w].norm();
-        a_sum += levels[0].wall_area[w].norm();
-    }
-    ASSERT_GT(a_sum, 0.0);
-    EXPECT_NEAR(p_sum / a_sum / (1.0 / 1.4), 2.1947, 0.005 * 2.1947);
+    // The plateau pressure, 2.1947 p_inf (oblique shock, M 2, 15 deg), as without merging
+    // (test_steady).
+    EXPECT_NEAR(test::wedge_plateau_ratio(levels[0], q), 2.1947, 0.005 * 2.1947);
     EXPECT_TRUE(std::filesystem::exists(options.output_folder / "solution.vtu"));
     EXPECT_TRUE(std::filesystem::exists(options.output_folder / "surface.vtp"));
 }

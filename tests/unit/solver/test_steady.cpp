@@ -33,33 +33,7 @@ test::ValidationTable& table() {
 }
 
 TEST(SteadySolver, WedgeObliqueShockMach2) {
-    const Case c = solver_case("solver_wedge", R"(
-[case]
-name = "wedge-m2"
-dimension = 2
-[geometry]
-max_level = 7
-[[geometry.part]]
-shape = "wedge"
-apex = [0.0, 0.0]
-half_angle = 15.0
-length = 1.0
-segments = 64
-[domain]
-lo = [-0.5, -1.0]
-hi = [1.5, 1.0]
-root_cells = [2, 2]
-base_level = 6
-[freestream]
-mach = 2.0
-[reference]
-length = 1.0
-area = 1.0
-moment_centre = [0.0, 0.0]
-[time]
-cycles = 400
-residual_drop = 6.0
-)");
+    const Case c = solver_case("solver_wedge", test::wedge_m2_text());
     const CartesianMesh<2> mesh = mesh_of<2>(c);
     std::vector<Conserved<2>> q;
     const SteadyReport report = solve_steady<2>(c, mesh, SteadyOptions{}, &q);
@@ -70,18 +44,7 @@ residual_drop = 6.0
     const FlowLevel<2>& L = levels[0];
     const double p_inf = 1.0 / 1.4;
 
-    // Plateau: the pressure of the cells cut by the upper face between 30% and 80% of its
-    // length, weighted with their wall areas.
-    double p_sum = 0.0, a_sum = 0.0;
-    for (std::size_t w = 0; w < L.wall_count(); ++w) {
-        const Vec2& x = L.wall_centroid[w];
-        if (!(L.wall_area[w].y() < 0.0) || x.x() < 0.3 || x.x() > 0.8) continue;
-        const auto cell = static_cast<std::size_t>(L.wall_cell[w]);
-        const double p = gas.primitive<2>(q[cell]).p;
-        p_sum += p * L.wall_area[w].norm();
-        a_sum += L.wall_area[w].norm();
-    }
-    const double plateau = p_sum / a_sum / p_inf;
+    const double plateau = test::wedge_plateau_ratio(L, q);
 
     // Shock angle: where the pressure crosses halfway between p_inf and the plateau along rows
     // of cells at several heights above the upper face, fitted through the apex.
