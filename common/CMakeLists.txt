@@ -28,6 +28,7 @@ cartwheel_module(NAME core
     mesh/cell_key.cpp
     mesh/mesh_content_id.cpp
     mesh/mesh_difference.cpp
+    mesh/geometry_residuals.cpp
     mesh/grid.cpp
     io/vtk_output.cpp
     log/log.cpp

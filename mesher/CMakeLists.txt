@@ -8,6 +8,7 @@ cartwheel_stage(NAME mesher
   SOURCES
     agglomerate.cpp
     build_mesh.cpp
+    coplanar_walls.cpp
     cut_cell_store.cpp
     case_geometry.cpp
     geometry_commands.cpp

@@ -6,6 +6,7 @@
 #include "common/log/progress.hpp"
 #include "common/mesh/grid.hpp"
 #include "mesher/agglomerate.hpp"
+#include "mesher/coplanar_walls.hpp"
 #include "mesher/cut_cell_store.hpp"
 #include "mesher/cutcell/cut_cell.hpp"
 #include "mesher/octree/refine.hpp"
@@ -695,6 +696,9 @@ CartesianMesh<Dim> build_cut_cell_mesh(const Case& c, const Surface<Dim>& surfac
         if (chunk % 32 == 31) release_free_memory();
     }
     release_free_memory();
+    summary.facet_walls = mesh.wall_count();
+    merge_coplanar_walls(mesh, grid);
+    summary.merged_walls = mesh.wall_count();
 
     log_stage("walls", start);
 
@@ -721,6 +725,9 @@ void log_mesh_summary(const MeshSummary& s) {
     spdlog::info("cut cells {}, split {}, solid leaves removed {}, sliver films {} (their faces "
                  "made {} wall pieces)",
                  s.cut_leaves, s.split_leaves, s.solid_leaves, s.slivers, s.sliver_walls);
+    spdlog::info("wall pieces: {} (one per facet and control volume) -> {} with coplanar "
+                 "ones merged",
+                 s.facet_walls, s.merged_walls);
     spdlog::info("control volumes per multigrid level: {}", fmt::join(s.multigrid_cells, ", "));
     const double error = (s.fluid_volume + s.body_volume - s.box_volume) / s.box_volume;
     spdlog::info("fluid {:.12g} + body {:.12g} = box {:.12g} (relative error {:.2e})",

@@ -2,6 +2,7 @@
 
 #include "common/core/error.hpp"
 #include "common/io/container.hpp"
+#include "common/mesh/geometry_residuals.hpp"
 #include "common/mesh/mesh_content_id.hpp"
 
 #include <algorithm>
@@ -340,6 +341,11 @@ facet_key(const typename Surface<Dim>::Facet& f, std::int32_t component) {
     return key;
 }
 
+/// How the literal rows are encoded (metadata `encoding`): geometry as residuals against the
+/// keys' prediction (geometry_residuals.hpp), sections packed as below. A file of another
+/// encoding is refused, to be rebuilt.
+constexpr const char* literal_encoding = "residuals-1";
+
 /// zlib's level for the literal sections: 6 (zlib's default) stores the quickstart's largest
 /// RM-1 difference (canards 30 deg from the base) in 13.5 MB instead of level 1's 14.7 MB
 /// (6.2% -> 5.7% of the full mesh) at no measurable cost in the mesher's wall time (about
@@ -634,6 +640,8 @@ template <int Dim> MeshDifference<Dim> make_difference(const CartesianMesh<Dim>&
             append_rows(ls.facet_component, ss.facet_component, first, n);
         });
     }
+    toggle_cell_residuals(lit);
+    toggle_face_wall_residuals(lit, step);
     d.step_content_id = mesh_content_id(step);
     return d;
 }
@@ -647,7 +655,10 @@ CartesianMesh<Dim> apply_difference(const CartesianMesh<Dim>& base, const MeshDi
             "was made against ({} cells, {} faces, {} coarse levels)",
             shape.cells, shape.faces, shape.coarse_cells.size(), d.base.cells, d.base.faces,
             d.base.coarse_cells.size()));
-    const CartesianMesh<Dim>& lit = d.literal;
+    // The literal rows with their geometry decoded (geometry_residuals.hpp): cells first,
+    // then faces and walls against the assembled cells.
+    CartesianMesh<Dim> lit = d.literal;
+    toggle_cell_residuals(lit);
     CartesianMesh<Dim> m;
     m.lo = lit.lo;
     m.hi = lit.hi;
@@ -685,6 +696,7 @@ CartesianMesh<Dim> apply_difference(const CartesianMesh<Dim>& base, const MeshDi
         });
     }
     const std::vector<std::int32_t> to_step = cell_twins(base, m).base_to_step;
+    toggle_face_wall_residuals(lit, m);
 
     // Faces, their cells translated.
     {
@@ -830,6 +842,7 @@ std::uint64_t write_mesh_difference(const fs::path& path, const MeshDifference<D
     });
     for (std::size_t i = 0; i < packed.size(); ++i)
         w.add_bytes("z." + literal.sections()[i].name, packed[i]);
+    w.set_metadata("encoding", literal_encoding);
     w.set_metadata("base", relative.generic_string());
     w.set_metadata("base_id", hex_id(base_content_id));
     w.set_metadata("step_id", hex_id(d.step_content_id));
@@ -844,6 +857,10 @@ std::uint64_t write_mesh_difference(const fs::path& path, const MeshDifference<D
 template <int Dim> MeshDifference<Dim>
 read_mesh_difference(const fs::path& path, fs::path& base_path, std::uint64_t& base_content_id) {
     const ContainerReader r(path, ContainerKind::mesh_difference, Dim);
+    if (r.metadata("encoding") != literal_encoding)
+        throw InputError(fmt::format("{}: a mesh difference of another encoding ('{}', this "
+                                     "cartwheel reads '{}'): rebuild it",
+                                     path.string(), r.metadata("encoding"), literal_encoding));
     MeshDifference<Dim> d;
     {
         std::vector<std::string> names;

@@ -81,21 +81,35 @@ std::vector<std::int64_t> facet_cells(const CartesianMesh<Dim>& mesh, const Flow
     for (std::uint8_t l : mesh.level) finest = std::max(finest, int{l});
     const double nudge = 1e-3 * grid.cell_size(finest).minCoeff();
 
-    // Squared distance from `x` to the nearest wall piece centroid of the control volume of
-    // mesh cell `i` (max if none).
-    auto nearest_wall_distance = [&](std::size_t i, const Vec<Dim>& x) {
+    // How near `x`, the centre of a facet of unit normal `normal` (out of the body), lies to
+    // the wall pieces of the control volume of mesh cell `i` (max if none): the distance to the
+    // plane of a piece that faces the facet's way (area vector into the body), its centroid's
+    // distance breaking ties; a piece facing the other way (the far face of a thin plate in a
+    // split leaf) counts only after every piece that faces the right way. The mesher merges the
+    // coplanar pieces of a control volume, so a facet's own piece can have its centroid far
+    // from the facet's while its plane passes through it.
+    auto wall_distance = [&](std::size_t i, const Vec<Dim>& x, const Vec<Dim>& normal) {
         const std::size_t c = fine.control_volume_of(i);
         double best = std::numeric_limits<double>::max();
-        for (std::size_t k = walls.offset[c]; k < walls.offset[c + 1]; ++k)
-            best = std::min(best, (fine.wall_centroid[walls.wall[k]] - x).squaredNorm());
+        for (std::size_t k = walls.offset[c]; k < walls.offset[c + 1]; ++k) {
+            const std::size_t w = walls.wall[k];
+            const double a = fine.wall_area[w].norm();
+            if (!(a > 0.0)) continue;
+            const Vec<Dim> to_x = x - fine.wall_centroid[w];
+            const bool facing = fine.wall_area[w].dot(normal) < 0.0;
+            const double plane = std::abs(fine.wall_area[w].dot(to_x)) / a;
+            const double score = facing ? plane + 1e-3 * to_x.norm() : 1e30 * (1.0 + to_x.norm());
+            best = std::min(best, score);
+        }
         return best;
     };
     // The region of leaf cells [first, last) with a wall piece nearest `x`, or -1.
-    auto nearest_wall_cell = [&](std::pair<std::size_t, std::size_t> range, const Vec<Dim>& x) {
+    auto nearest_wall_cell = [&](std::pair<std::size_t, std::size_t> range, const Vec<Dim>& x,
+                                 const Vec<Dim>& normal) {
         std::int64_t best = -1;
         double best_distance = std::numeric_limits<double>::max();
         for (std::size_t c = range.first; c < range.second; ++c)
-            if (const double d = nearest_wall_distance(c, x); d < best_distance) {
+            if (const double d = wall_distance(c, x, normal); d < best_distance) {
                 best_distance = d;
                 best = static_cast<std::int64_t>(c);
             }
@@ -106,7 +120,7 @@ std::vector<std::int64_t> facet_cells(const CartesianMesh<Dim>& mesh, const Flow
         const auto [centre, normal] = facet_frame(surface, f);
         // The leaf holding the centroid, if it has a wall piece.
         const auto on_facet = cells_at(grid, mesh, centre);
-        std::int64_t c = nearest_wall_cell(on_facet, centre);
+        std::int64_t c = nearest_wall_cell(on_facet, centre, normal);
         if (c >= 0) {
             cell[f] = c;
             continue;
@@ -123,9 +137,9 @@ std::vector<std::int64_t> facet_cells(const CartesianMesh<Dim>& mesh, const Flow
         double best = std::numeric_limits<double>::max();
         for (const Vec<Dim>& x : probes) {
             const auto range = cells_at(grid, mesh, x);
-            const std::int64_t k = nearest_wall_cell(range, centre);
+            const std::int64_t k = nearest_wall_cell(range, centre, normal);
             if (k < 0) continue;
-            const double d = nearest_wall_distance(static_cast<std::size_t>(k), centre);
+            const double d = wall_distance(static_cast<std::size_t>(k), centre, normal);
             if (d < best) {
                 best = d;
                 c = k;

@@ -17,11 +17,13 @@
 ///   integrate, solver/loads/loads.hpp); the cell pressure where it has no wall piece.
 /// - Each facet of the wetted surface takes the wall pressure of the control volume containing
 ///   its centroid, located by its leaf key (common/mesh/grid.hpp cells_at); of the regions of
-///   a split leaf, the one whose wall pieces lie nearest the centroid. A centroid on a leaf face
-///   goes to the upper leaf (half-open rule); if that leaf has no wall piece (a facet lying in
-///   a grid plane: the missile's base), the facet takes the nearest wall piece's cell among the
-///   leaves a small nudge away (along its normal, both ways, and along the axes): the fluid
-///   side, or the neighbour to which the mesher gave the wall of a zero-volume sliver.
+///   a split leaf, the one with a wall piece facing the facet's way whose plane passes nearest
+///   the centroid (the mesher merges coplanar pieces, so their centroids can lie far from it). A
+///   centroid on a leaf face goes to the upper leaf (half-open rule); if that leaf has no wall
+///   piece (a facet lying in a grid plane: the missile's base), the facet takes the nearest wall
+///   piece's cell among the leaves a small nudge away (along its normal, both ways, and along the
+///   axes): the fluid side, or the neighbour to which the mesher gave the wall of a zero-volume
+///   sliver.
 
 #include "common/mesh/cartesian_mesh.hpp"
 #include "solver/discretization/level_residual.hpp"

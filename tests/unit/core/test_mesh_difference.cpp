@@ -15,6 +15,7 @@
 #include "tests/support/validation_table.hpp"
 #include "tests/unit/mesher/mesh_case.hpp"
 
+#include <bit>
 #include <chrono>
 #include <cstdlib>
 #include <cstring>
@@ -192,6 +193,46 @@ TEST(MeshDifference, MovedSphereAssemblesTheStepMesh) {
     EXPECT_LT(ratio, 0.5);
 }
 
+TEST(MeshDifference, LiteralGeometryOfUncutRowsIsStoredAsZeroResiduals) {
+    // The literal rows of uncut cells and of faces between uncut cells hold the XOR of their
+    // geometry with their boxes' (common/mesh/geometry_residuals.hpp): all zero bits. A cut
+    // cell's centroid shares its box centre's leading bits.
+    const CartesianMesh<3> base = build<3>(two_spheres("diff_residual_0", 0.0));
+    const CartesianMesh<3> step = build<3>(two_spheres("diff_residual_1", 0.01), 1);
+    const MeshDifference<3> d = make_difference(base, step);
+    const CartesianMesh<3>& lit = d.literal;
+    auto bits = [](double x) { return std::bit_cast<std::uint64_t>(x); };
+    std::size_t uncut = 0, cut = 0, cut_sharing_exponents = 0;
+    for (std::size_t i = 0; i < lit.cell_count(); ++i) {
+        if (lit.flags[i] != 0) {
+            ++cut;
+            bool shared = true; // sign and exponent equal to the box centre's: top 12 bits 0
+            for (double x : lit.centroid[i]) shared = shared && bits(x) < std::uint64_t{1} << 52;
+            cut_sharing_exponents += shared;
+            continue;
+        }
+        ++uncut;
+        EXPECT_EQ(bits(lit.volume[i]), 0u) << i;
+        for (double x : lit.centroid[i]) EXPECT_EQ(bits(x), 0u) << i;
+    }
+    std::size_t whole_faces = 0;
+    for (std::size_t f = 0; f < lit.face_count(); ++f) {
+        const auto [owner, neighbour] = lit.face_cells[f];
+        if (step.flags[static_cast<std::size_t>(owner)] != 0 ||
+            (neighbour >= 0 && step.flags[static_cast<std::size_t>(neighbour)] != 0))
+            continue;
+        ++whole_faces;
+        EXPECT_EQ(bits(lit.face_area[f]), 0u) << f;
+        for (double x : lit.face_centroid[f]) EXPECT_EQ(bits(x), 0u) << f;
+    }
+    EXPECT_GT(uncut, 100u);
+    EXPECT_GT(cut, 100u);
+    EXPECT_GT(cut_sharing_exponents, cut * 3 / 4) << cut;
+    EXPECT_GT(whole_faces, 100u);
+    // Decoded, the assembled mesh is the step's.
+    expect_identical(apply_difference(base, d), step);
+}
+
 TEST(MeshDifference, MovedCircleAssemblesTheStepMesh2D) {
     const CartesianMesh<2> base = build<2>(two_circles("diff_circles_0", 0.0));
     const CartesianMesh<2> step = build<2>(two_circles("diff_circles_1", 0.013), 4);
@@ -284,6 +325,14 @@ TEST(MeshDifference, RefusesMissingOrChangedBaseAndTruncation) {
     fs::resize_file(dir / "cut.cwd", 40);
     EXPECT_THAT(test::input_error_of([&] { read_step_mesh<2>(dir / "cut.cwd"); }),
                 HasSubstr("truncated"));
+
+    // A difference of another encoding (an older cartwheel's): refused, asking for a rebuild.
+    {
+        ContainerWriter w(ContainerKind::mesh_difference, 2);
+        w.write(dir / "old.cwd");
+    }
+    EXPECT_THAT(test::input_error_of([&] { read_step_mesh<2>(dir / "old.cwd"); }),
+                HasSubstr("another encoding"));
 
     // Missing file.
     EXPECT_THAT(test::input_error_of([&] { read_step_mesh<2>(dir / "absent.cwd"); }),

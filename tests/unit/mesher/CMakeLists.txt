@@ -1,5 +1,6 @@
 # unit tests of the mesher: its stage library here, its pieces in the subfolders
-cartwheel_add_test(NAME test_mesher SOURCES test_agglomerate.cpp test_case_geometry.cpp LABELS unit
+cartwheel_add_test(NAME test_mesher SOURCES test_agglomerate.cpp test_case_geometry.cpp
+                   test_coplanar_walls.cpp LABELS unit
                    LIBRARIES cartwheel::mesher)
 cartwheel_add_test(NAME test_step_plan SOURCES test_step_plan.cpp LABELS unit
                    LIBRARIES cartwheel::mesher)

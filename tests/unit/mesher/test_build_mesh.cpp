@@ -1,8 +1,10 @@
 // The assembled mesh (mesher/build_mesh): volume balance against the exact polyhedral volume
 // of the geometry, closure of every control volume, the level rule, multigrid volumes, and
 // bad geometry. Figures go to build/validation/test_build_mesh.csv.
+#include "common/mesh/grid.hpp"
 #include "mesher/build_mesh.hpp"
 #include "mesher/case_geometry.hpp"
+#include "mesher/coplanar_walls.hpp"
 #include "mesher/mesh_command.hpp"
 
 #include "tests/support/fpe.hpp"
@@ -108,6 +110,36 @@ template <int Dim> int worst_level_jump(const CartesianMesh<Dim>& m) {
     return worst;
 }
 
+/// Pairs of wall pieces of one control volume and component that lie in one plane (the mesher
+/// merges them: coplanar_walls.hpp), and the most pieces any control volume has.
+template <int Dim>
+std::pair<std::size_t, std::size_t> coplanar_wall_pairs(const CartesianMesh<Dim>& m) {
+    std::vector<std::vector<std::size_t>> of_cell(m.cell_count());
+    for (std::size_t w = 0; w < m.wall_count(); ++w)
+        of_cell[static_cast<std::size_t>(m.wall_cell[w])].push_back(w);
+    const Grid<Dim> grid = grid_of(m);
+    std::size_t pairs = 0, most = 0;
+    for (std::size_t i = 0; i < m.cell_count(); ++i) {
+        const auto& walls = of_cell[i];
+        most = std::max(most, walls.size());
+        const double h = grid.cell_size(m.level[i]).maxCoeff();
+        for (std::size_t a = 0; a < walls.size(); ++a)
+            for (std::size_t b = a + 1; b < walls.size(); ++b) {
+                const Vec<Dim> na = Vec<Dim>::Map(m.wall_area[walls[a]].data());
+                const Vec<Dim> nb = Vec<Dim>::Map(m.wall_area[walls[b]].data());
+                if (m.wall_component[walls[a]] != m.wall_component[walls[b]] || na.isZero(0.0) ||
+                    nb.isZero(0.0))
+                    continue;
+                const Vec<Dim> ca = Vec<Dim>::Map(m.wall_centroid[walls[a]].data());
+                const Vec<Dim> cb = Vec<Dim>::Map(m.wall_centroid[walls[b]].data());
+                if ((na.normalized() - nb.normalized()).norm() <= coplanar_tolerance &&
+                    std::abs(na.normalized().dot(cb - ca)) <= coplanar_tolerance * h)
+                    ++pairs;
+            }
+    }
+    return {pairs, most};
+}
+
 template <int Dim> CartesianMesh<Dim> mesh_and_check(const std::string& name, const Case& c,
                                                      MeshSummary& s,
                                                      test::ValidationTable& figures = table()) {
@@ -122,6 +154,13 @@ template <int Dim> CartesianMesh<Dim> mesh_and_check(const std::string& name, co
     EXPECT_TRUE(figures.record(name, "worst closure / face area", 0.0, closure, 1e-12)) << closure;
     EXPECT_LE(worst_level_jump(m), 1);
     for (double v : m.volume) EXPECT_GT(v, 0.0);
+    EXPECT_EQ(coplanar_wall_pairs(m).first, 0u) << "coplanar wall pieces left unmerged";
+    EXPECT_LE(s.merged_walls, s.facet_walls);
+    EXPECT_EQ(s.merged_walls, m.wall_count());
+    figures.record(name, "wall pieces after / before coplanar merging (reported)", 0.0,
+                   static_cast<double>(s.merged_walls) /
+                       static_cast<double>(std::max<std::size_t>(s.facet_walls, 1)),
+                   1.0);
     return m;
 }
 
@@ -290,7 +329,12 @@ TEST(BuildMesh, CubeShiftedToCellEdgesAndCorners) {
             "mesh_cube_shifted", 5, "[[geometry.part]]\nfile = \"cube_centred.tri\"",
             {lo, "[2.03125, 2.0, 2.0]", "[1, 1, 1]"}, {"geometry/cube_centred.tri"});
         MeshSummary s;
-        mesh_and_check<3>(std::string("cube shifted; domain lo ") + lo, c, s);
+        const CartesianMesh<3> m =
+            mesh_and_check<3>(std::string("cube shifted; domain lo ") + lo, c, s);
+        // Each cube face is two triangles: merged, a cell holds one piece per cube face it
+        // meets, three at most (at a corner).
+        EXPECT_LT(s.merged_walls, s.facet_walls);
+        EXPECT_LE(coplanar_wall_pairs(m).second, 3u);
     }
 }
 
