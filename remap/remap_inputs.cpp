@@ -22,9 +22,13 @@ RemapInputs read_remap_inputs(const std::filesystem::path& from, const std::file
 template <int Dim>
 MeshPair<Dim> read_mesh_pair(const std::filesystem::path& from, const std::filesystem::path& to) {
     const RemapInputs ids = read_remap_inputs(from, to);
-    StepMesh<Dim> a = read_step_mesh<Dim>(from);
-    StepMesh<Dim> b = read_step_mesh<Dim>(to);
-    MeshPair<Dim> pair{std::move(a.mesh), std::move(b.mesh), ids};
+    MeshPair<Dim> pair;
+    {
+        StepMeshReader<Dim> reader; // two steps of one base read it once
+        pair.from = reader.read(from).mesh;
+        pair.to = reader.read(to).mesh;
+    }
+    pair.ids = ids;
     if (!same_grid(pair.from, pair.to))
         throw InputError(fmt::format("{} and {} are meshes of different domains (root box or "
                                      "root cells differ)",

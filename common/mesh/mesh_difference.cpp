@@ -906,7 +906,7 @@ read_mesh_difference(const fs::path& path, fs::path& base_path, std::uint64_t& b
     return d;
 }
 
-template <int Dim> StepMesh<Dim> read_step_mesh(const fs::path& path) {
+template <int Dim> StepMesh<Dim> StepMeshReader<Dim>::read(const fs::path& path) {
     if (peek_kind(path) != ContainerKind::mesh_difference) {
         const ContainerReader r(path, ContainerKind::mesh, Dim);
         StepMesh<Dim> out{read_mesh_sections<Dim>(r), r.content_id()};
@@ -921,7 +921,6 @@ template <int Dim> StepMesh<Dim> read_step_mesh(const fs::path& path) {
     if (!fs::exists(base_path, ec))
         throw InputError(
             fmt::format("{}: its base mesh {} is missing", path.string(), base_path.string()));
-    CartesianMesh<Dim> base;
     try {
         const ContainerReader br(base_path, ContainerKind::mesh, Dim);
         if (br.content_id() != base_id)
@@ -929,14 +928,20 @@ template <int Dim> StepMesh<Dim> read_step_mesh(const fs::path& path) {
                 "{}: its base mesh {} has changed (content id {}, the difference was made "
                 "against {}): rebuild the step",
                 path.string(), base_path.string(), hex_id(br.content_id()), hex_id(base_id)));
-        base = read_mesh_sections<Dim>(br);
+        const fs::path canonical = fs::weakly_canonical(base_path);
+        if (!m_base || m_base_path != canonical || m_base_id != base_id) {
+            m_base.reset();
+            m_base = std::make_unique<CartesianMesh<Dim>>(read_mesh_sections<Dim>(br));
+            m_base_path = canonical;
+            m_base_id = base_id;
+        }
     } catch (const InputError& e) {
         if (std::string(e.what()).starts_with(path.string() + ":")) throw;
         throw InputError(fmt::format("{}: base mesh: {}", path.string(), e.what()));
     }
     StepMesh<Dim> out;
     try {
-        out.mesh = apply_difference(base, d);
+        out.mesh = apply_difference(*m_base, d);
     } catch (const std::invalid_argument& e) {
         throw InputError(fmt::format("{}: does not apply to its base mesh {}: {}", path.string(),
                                      base_path.string(), e.what()));
@@ -951,6 +956,10 @@ template <int Dim> StepMesh<Dim> read_step_mesh(const fs::path& path) {
                                      path.string(), hex_id(out.content_id),
                                      hex_id(d.step_content_id)));
     return out;
+}
+
+template <int Dim> StepMesh<Dim> read_step_mesh(const fs::path& path) {
+    return StepMeshReader<Dim>().read(path);
 }
 
 bool is_mesh_difference(const fs::path& path) {
@@ -981,6 +990,8 @@ template std::uint64_t write_mesh_difference(const fs::path&, const MeshDifferen
                                              const fs::path&, std::uint64_t);
 template MeshDifference<2> read_mesh_difference(const fs::path&, fs::path&, std::uint64_t&);
 template MeshDifference<3> read_mesh_difference(const fs::path&, fs::path&, std::uint64_t&);
+template class StepMeshReader<2>;
+template class StepMeshReader<3>;
 template StepMesh<2> read_step_mesh(const fs::path&);
 template StepMesh<3> read_step_mesh(const fs::path&);
 

@@ -46,6 +46,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <memory>
 #include <vector>
 
 namespace cartwheel {
@@ -126,6 +127,21 @@ template <int Dim> struct StepMesh {
 /// file) for: wrong kind or dimension, truncation or corruption, a missing or changed base, an
 /// inconsistent result.
 template <int Dim> StepMesh<Dim> read_step_mesh(const std::filesystem::path& path);
+
+/// read_step_mesh for several files: the base mesh of the last difference read is kept, so
+/// steps stored against one base (remap's two meshes, a run's sequence of steps) read it, and
+/// verify its checksums, once. A base is reused only if its file (canonical path) and content
+/// id are the ones the next difference names; it stays in memory until the reader goes.
+template <int Dim> class StepMeshReader {
+  public:
+    /// As read_step_mesh(path).
+    StepMesh<Dim> read(const std::filesystem::path& path);
+
+  private:
+    std::unique_ptr<CartesianMesh<Dim>> m_base;
+    std::filesystem::path m_base_path;
+    std::uint64_t m_base_id = 0;
+};
 
 /// The dimension (2 or 3) of a mesh or mesh-difference file, so callers can dispatch.
 /// Throws InputError if the file is neither.

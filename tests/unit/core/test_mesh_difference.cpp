@@ -251,6 +251,25 @@ TEST(MeshDifference, UnrelatedMeshesStillRoundTrip) {
     round_trip("diff_unrelated", a, b);
 }
 
+TEST(MeshDifference, OneReaderReadsTheSharedBaseOnce) {
+    // Two steps of one base through one StepMeshReader (as remap reads its pair): the same
+    // meshes as read_step_mesh; a base rewritten in between is noticed, not reused.
+    const CartesianMesh<2> base = build<2>(two_circles("diff_reader_0", 0.0));
+    const CartesianMesh<2> one = build<2>(two_circles("diff_reader_1", 0.013), 1);
+    const CartesianMesh<2> two = build<2>(two_circles("diff_reader_2", 0.026), 2);
+    const fs::path dir = test::scratch_dir("diff_reader");
+    const std::uint64_t base_id = write_mesh(dir / "base.cwm", base);
+    write_mesh_difference(dir / "one.cwd", make_difference(base, one), dir / "base.cwm", base_id);
+    write_mesh_difference(dir / "two.cwd", make_difference(base, two), dir / "base.cwm", base_id);
+    StepMeshReader<2> reader;
+    expect_identical(reader.read(dir / "one.cwd").mesh, one);
+    expect_identical(reader.read(dir / "two.cwd").mesh, two);
+    expect_identical(reader.read(dir / "base.cwm").mesh, base); // a full mesh reads as ever
+    write_mesh(dir / "base.cwm", one);
+    EXPECT_THAT(test::input_error_of([&] { reader.read(dir / "two.cwd"); }),
+                HasSubstr("has changed"));
+}
+
 TEST(MeshDifference, IdenticalMeshesGiveAnEmptyDifference) {
     const CartesianMesh<3> base = build<3>(two_spheres("diff_same", 0.0));
     CartesianMesh<3> step = base;
