@@ -15,7 +15,7 @@ cartwheel_stage(NAME solver
     mesh/small_cell_merging.cpp
     reconstruction/least_squares.cpp
     reconstruction/limiters.cpp
-    discretization/flux_slots.cpp
+    discretization/cell_blocks.cpp
     discretization/level_residual.cpp
     multigrid/multigrid.cpp
     loads/loads.cpp

@@ -27,10 +27,11 @@ template <int Dim> struct LevelResidual<Dim>::Reconstruction {
 
 template <int Dim>
 LevelResidual<Dim>::LevelResidual(const FlowLevel<Dim>& level, const Gas& gas,
-                                  const SpatialScheme& scheme, const BoundaryData<Dim>& boundary)
+                                  const SpatialScheme& scheme, const BoundaryData<Dim>& boundary,
+                                  std::size_t cells_per_block)
     : m_level(level), m_gas(gas), m_scheme(scheme), m_boundary(boundary),
-      m_slots(make_flux_slots(level)), m_primitive(level.cell_count()),
-      m_slot_flux(m_slots.total()) {
+      m_blocks(make_cell_blocks(level, cells_per_block)), m_primitive(level.cell_count()),
+      m_cut_flux(m_blocks.cut_face.size()), m_wall_flux(level.wall_count()) {
     if (scheme.order == 2 && (level.face_centroid.size() != level.face_count() ||
                               level.boundary_centroid.size() != level.boundary_count() ||
                               level.wall_centroid.size() != level.wall_count()))
@@ -98,6 +99,54 @@ Primitive<Dim> LevelResidual<Dim>::positive(std::size_t cell, PrimitiveVector<Di
     return to_primitive<Dim>(v);
 }
 
+template <int Dim>
+typename LevelResidual<Dim>::State LevelResidual<Dim>::interior_flux(std::size_t f) const {
+    const FlowLevel<Dim>& L = m_level;
+    const auto owner = static_cast<std::size_t>(L.face_cells[f][0]);
+    const auto neighbour = static_cast<std::size_t>(L.face_cells[f][1]);
+    const Vec<Dim>& area = L.face_area[f];
+    const double a = area.norm();
+    const Vec<Dim> n = area / a;
+    Primitive<Dim> left, right;
+    if (m_reconstruction) {
+        const Vec<Dim>& x = L.face_centroid[f];
+        left = positive(owner, face_value(owner, neighbour, x));
+        right = positive(neighbour, face_value(neighbour, owner, x));
+    } else {
+        left = to_primitive<Dim>(m_primitive[owner]);
+        right = to_primitive<Dim>(m_primitive[neighbour]);
+    }
+    return a * numerical_flux<Dim>(m_scheme.flux, m_gas, left, right, n, 0.0);
+}
+
+template <int Dim>
+typename LevelResidual<Dim>::State LevelResidual<Dim>::boundary_flux(std::size_t b) const {
+    const FlowLevel<Dim>& L = m_level;
+    const auto cell = static_cast<std::size_t>(L.boundary_cell[b]);
+    const Vec<Dim>& area = L.boundary_area[b];
+    const double a = area.norm();
+    const Vec<Dim> n = area / a;
+    const Primitive<Dim> inside = cell_face_state(cell, L.boundary_centroid, b);
+    const Primitive<Dim> ghost =
+        m_boundary.symmetry[L.boundary_side[b]]
+            ? wall_ghost_state<Dim>(inside, n, Vec<Dim>::Zero())
+            : farfield_ghost_state<Dim>(m_gas, inside, m_boundary.freestream, n);
+    return a * numerical_flux<Dim>(m_scheme.flux, m_gas, inside, ghost, n, 0.0);
+}
+
+template <int Dim>
+typename LevelResidual<Dim>::State LevelResidual<Dim>::wall_flux(std::size_t w) const {
+    const FlowLevel<Dim>& L = m_level;
+    const auto cell = static_cast<std::size_t>(L.wall_cell[w]);
+    const Vec<Dim>& area = L.wall_area[w];
+    const double a = area.norm();
+    if (!(a > 0.0)) return State::Zero();
+    const Vec<Dim> n = area / a;
+    const Primitive<Dim> inside = cell_face_state(cell, L.wall_centroid, w);
+    const Primitive<Dim> ghost = wall_ghost_state<Dim>(inside, n, Vec<Dim>::Zero());
+    return a * numerical_flux<Dim>(m_scheme.flux, m_gas, inside, ghost, n, 0.0);
+}
+
 template <int Dim> void LevelResidual<Dim>::residual(const std::vector<State>& q,
                                                      std::vector<State>& r,
                                                      bool update_reconstruction) {
@@ -110,99 +159,91 @@ template <int Dim> void LevelResidual<Dim>::residual(const std::vector<State>& q
     if (update_reconstruction) update_reconstruction_now();
 
     const FlowLevel<Dim>& L = m_level;
-    const std::size_t first_boundary = m_slots.first_boundary();
-    const std::size_t first_wall = m_slots.first_wall();
-    tbb::parallel_for(
-        tbb::blocked_range<std::size_t>(0, m_slots.total()),
-        [&](const tbb::blocked_range<std::size_t>& range) {
-            for (std::size_t s = range.begin(); s != range.end(); ++s) {
-                if (s < first_boundary) {
-                    const auto owner = static_cast<std::size_t>(L.face_cells[s][0]);
-                    const auto neighbour = static_cast<std::size_t>(L.face_cells[s][1]);
-                    const Vec<Dim>& area = L.face_area[s];
-                    const double a = area.norm();
-                    const Vec<Dim> n = area / a;
-                    Primitive<Dim> left, right;
-                    if (m_reconstruction) {
-                        const Vec<Dim>& x = L.face_centroid[s];
-                        left = positive(owner, face_value(owner, neighbour, x));
-                        right = positive(neighbour, face_value(neighbour, owner, x));
-                    } else {
-                        left = to_primitive<Dim>(m_primitive[owner]);
-                        right = to_primitive<Dim>(m_primitive[neighbour]);
-                    }
-                    m_slot_flux[s] =
-                        a * numerical_flux<Dim>(m_scheme.flux, m_gas, left, right, n, 0.0);
-                } else if (s < first_wall) {
-                    const std::size_t b = s - first_boundary;
-                    const auto cell = static_cast<std::size_t>(L.boundary_cell[b]);
-                    const Vec<Dim>& area = L.boundary_area[b];
-                    const double a = area.norm();
-                    const Vec<Dim> n = area / a;
-                    const Primitive<Dim> inside = cell_face_state(cell, L.boundary_centroid, b);
-                    const Primitive<Dim> ghost =
-                        m_boundary.symmetry[L.boundary_side[b]]
-                            ? wall_ghost_state<Dim>(inside, n, Vec<Dim>::Zero())
-                            : farfield_ghost_state<Dim>(m_gas, inside, m_boundary.freestream, n);
-                    m_slot_flux[s] =
-                        a * numerical_flux<Dim>(m_scheme.flux, m_gas, inside, ghost, n, 0.0);
-                } else {
-                    const std::size_t w = s - first_wall;
-                    const auto cell = static_cast<std::size_t>(L.wall_cell[w]);
-                    const Vec<Dim>& area = L.wall_area[w];
-                    const double a = area.norm();
-                    if (!(a > 0.0)) {
-                        m_slot_flux[s].setZero();
-                        continue;
-                    }
-                    const Vec<Dim> n = area / a;
-                    const Primitive<Dim> inside = cell_face_state(cell, L.wall_centroid, w);
-                    const Primitive<Dim> ghost = wall_ghost_state<Dim>(inside, n, Vec<Dim>::Zero());
-                    m_slot_flux[s] =
-                        a * numerical_flux<Dim>(m_scheme.flux, m_gas, inside, ghost, n, 0.0);
-                }
-            }
-        });
-
-    r.resize(cells);
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, cells),
+    const CellBlocks& B = m_blocks;
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, B.cut_face.size(), 256),
                       [&](const tbb::blocked_range<std::size_t>& range) {
-                          for (std::size_t c = range.begin(); c != range.end(); ++c) {
-                              State sum = State::Zero();
-                              for (auto e = m_slots.offset[c]; e < m_slots.offset[c + 1]; ++e) {
-                                  const auto i = static_cast<std::size_t>(e);
-                                  sum += m_slots.outward[i] *
-                                         m_slot_flux[static_cast<std::size_t>(m_slots.slot[i])];
-                              }
-                              r[c] = sum;
-                          }
+                          for (std::size_t k = range.begin(); k != range.end(); ++k)
+                              m_cut_flux[k] =
+                                  interior_flux(static_cast<std::size_t>(B.cut_face[k]));
                       });
+    r.resize(cells);
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, B.count(), 1), [&](const auto& range) {
+        for (std::size_t b = range.begin(); b != range.end(); ++b) {
+            for (std::size_t c = B.begin(b); c < B.end(b); ++c) r[c].setZero();
+            auto each = [b](const std::vector<std::int32_t>& first,
+                            const std::vector<std::int32_t>& items, auto&& f) {
+                for (auto e = first[b]; e < first[b + 1]; ++e)
+                    f(static_cast<std::size_t>(items[static_cast<std::size_t>(e)]));
+            };
+            each(B.inner_first, B.inner, [&](std::size_t f) {
+                const State flux = interior_flux(f);
+                r[static_cast<std::size_t>(L.face_cells[f][0])] += flux;
+                r[static_cast<std::size_t>(L.face_cells[f][1])] -= flux;
+            });
+            each(B.cut_first, B.cut_side, [&](std::size_t e) {
+                const std::size_t k = e / 2, side = e % 2;
+                const auto f = static_cast<std::size_t>(B.cut_face[k]);
+                State& cell = r[static_cast<std::size_t>(L.face_cells[f][side])];
+                if (side == 0)
+                    cell += m_cut_flux[k];
+                else
+                    cell -= m_cut_flux[k];
+            });
+            each(B.boundary_first, B.boundary, [&](std::size_t k) {
+                r[static_cast<std::size_t>(L.boundary_cell[k])] += boundary_flux(k);
+            });
+            each(B.wall_first, B.wall, [&](std::size_t w) {
+                m_wall_flux[w] = wall_flux(w);
+                r[static_cast<std::size_t>(L.wall_cell[w])] += m_wall_flux[w];
+            });
+        }
+    });
 }
 
 template <int Dim> void LevelResidual<Dim>::spectral_radius(const std::vector<State>& q,
                                                             std::vector<double>& lambda) const {
     const FlowLevel<Dim>& L = m_level;
-    const std::size_t first_boundary = m_slots.first_boundary();
-    const std::size_t first_wall = m_slots.first_wall();
+    const CellBlocks& B = m_blocks;
     lambda.resize(L.cell_count());
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, L.cell_count()),
-                      [&](const tbb::blocked_range<std::size_t>& range) {
-                          for (std::size_t c = range.begin(); c != range.end(); ++c) {
-                              const Primitive<Dim> w = m_gas.primitive<Dim>(q[c]);
-                              const double sound = m_gas.sound_speed(w);
-                              double sum = 0.0;
-                              for (auto e = m_slots.offset[c]; e < m_slots.offset[c + 1]; ++e) {
-                                  const auto s = static_cast<std::size_t>(
-                                      m_slots.slot[static_cast<std::size_t>(e)]);
-                                  const Vec<Dim>& area = s < first_boundary ? L.face_area[s]
-                                                         : s < first_wall
-                                                             ? L.boundary_area[s - first_boundary]
-                                                             : L.wall_area[s - first_wall];
-                                  sum += std::abs(w.u.dot(area)) + sound * area.norm();
-                              }
-                              lambda[c] = sum;
-                          }
-                      });
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, B.count(), 1), [&](const auto& range) {
+        std::vector<Vec<Dim>> u;
+        std::vector<double> sound;
+        for (std::size_t b = range.begin(); b != range.end(); ++b) {
+            const std::size_t first = B.begin(b), n = B.end(b) - first;
+            u.resize(n);
+            sound.resize(n);
+            for (std::size_t i = 0; i < n; ++i) {
+                const Primitive<Dim> w = m_gas.primitive<Dim>(q[first + i]);
+                u[i] = w.u;
+                sound[i] = m_gas.sound_speed(w);
+                lambda[first + i] = 0.0;
+            }
+            // (|u.A| + a |A|) of cell c (in this block) through area vector A.
+            auto add = [&](std::int32_t c, const Vec<Dim>& area) {
+                const std::size_t i = static_cast<std::size_t>(c) - first;
+                lambda[static_cast<std::size_t>(c)] +=
+                    std::abs(u[i].dot(area)) + sound[i] * area.norm();
+            };
+            for (auto e = B.inner_first[b]; e < B.inner_first[b + 1]; ++e) {
+                const auto f = static_cast<std::size_t>(B.inner[static_cast<std::size_t>(e)]);
+                add(L.face_cells[f][0], L.face_area[f]);
+                add(L.face_cells[f][1], L.face_area[f]);
+            }
+            for (auto e = B.cut_first[b]; e < B.cut_first[b + 1]; ++e) {
+                const auto k = static_cast<std::size_t>(B.cut_side[static_cast<std::size_t>(e)]);
+                const auto f = static_cast<std::size_t>(B.cut_face[k / 2]);
+                add(L.face_cells[f][k % 2], L.face_area[f]);
+            }
+            for (auto e = B.boundary_first[b]; e < B.boundary_first[b + 1]; ++e) {
+                const auto k = static_cast<std::size_t>(B.boundary[static_cast<std::size_t>(e)]);
+                add(L.boundary_cell[k], L.boundary_area[k]);
+            }
+            for (auto e = B.wall_first[b]; e < B.wall_first[b + 1]; ++e) {
+                const auto w = static_cast<std::size_t>(B.wall[static_cast<std::size_t>(e)]);
+                add(L.wall_cell[w], L.wall_area[w]);
+            }
+        }
+    });
 }
 
 template <int Dim> std::size_t LevelResidual<Dim>::first_order_cells() const {

@@ -13,9 +13,10 @@
 /// - Second order: primitive variables (rho, u, p) reconstructed linearly from limited
 ///   least-squares gradients; a reconstructed state with rho <= 0 or p <= 0 falls back to the
 ///   cell value on that face (counted: positivity_fallbacks()).
-/// Fluxes are computed per slot (flux_slots.hpp) in parallel and gathered per cell.
+/// Fluxes are added into their cells block by block (cell_blocks.hpp), in parallel, each cell
+/// in an order independent of the thread count.
 
-#include "solver/discretization/flux_slots.hpp"
+#include "solver/discretization/cell_blocks.hpp"
 #include "solver/flux/numerical_flux.hpp"
 #include "solver/mesh/flow_level.hpp"
 #include "solver/physics/gas.hpp"
@@ -50,8 +51,9 @@ template <int Dim> class LevelResidual {
 
     /// Keeps a reference to `level` (which must outlive this object). A second-order scheme
     /// needs the level's face, boundary and wall centroids (std::invalid_argument if freed).
+    /// `cells_per_block`: see cell_blocks.hpp (0: its default; the tests vary it).
     LevelResidual(const FlowLevel<Dim>& level, const Gas& gas, const SpatialScheme& scheme,
-                  const BoundaryData<Dim>& boundary);
+                  const BoundaryData<Dim>& boundary, std::size_t cells_per_block = 0);
     ~LevelResidual();
     LevelResidual(const LevelResidual&) = delete;
     LevelResidual& operator=(const LevelResidual&) = delete;
@@ -64,10 +66,9 @@ template <int Dim> class LevelResidual {
     /// convective spectral radius; the local pseudo-time step is cfl V / lambda.
     void spectral_radius(const std::vector<State>& q, std::vector<double>& lambda) const;
 
-    /// The flux of every slot of the last residual() call (flux through the slot's area vector,
-    /// already multiplied by its area). Walls: slots first_wall() onwards.
-    const std::vector<State>& slot_fluxes() const { return m_slot_flux; }
-    const FluxSlots& slots() const { return m_slots; }
+    /// The flux through every wall piece in the last residual() call (through its area
+    /// vector, already multiplied by its area): the loads integrate its momentum part.
+    const std::vector<State>& wall_fluxes() const { return m_wall_flux; }
     const FlowLevel<Dim>& level() const { return m_level; }
     const Gas& gas() const { return m_gas; }
     const SpatialScheme& scheme() const { return m_scheme; }
@@ -98,9 +99,15 @@ template <int Dim> class LevelResidual {
     Gas m_gas;
     SpatialScheme m_scheme;
     BoundaryData<Dim> m_boundary;
-    FluxSlots m_slots;
+    /// Flux of interior face f, area included (positive out of the owner).
+    State interior_flux(std::size_t f) const;
+    State boundary_flux(std::size_t b) const;
+    State wall_flux(std::size_t w) const;
+
+    CellBlocks m_blocks;
     std::vector<PrimitiveVector<Dim>> m_primitive;
-    std::vector<State> m_slot_flux;
+    std::vector<State> m_cut_flux;                    ///< per cut face of m_blocks
+    std::vector<State> m_wall_flux;                   ///< per wall piece
     std::unique_ptr<Reconstruction> m_reconstruction; ///< null at first order
     mutable std::atomic<std::size_t> m_fallbacks{0};
 };

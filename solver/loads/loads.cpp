@@ -10,11 +10,9 @@ std::vector<ForceMoment> integrate_wall_loads(const LevelResidual<Dim>& fine, do
                                               const Vec3& moment_centre, std::size_t components) {
     std::vector<ForceMoment> loads(components);
     const FlowLevel<Dim>& level = fine.level();
-    const auto& flux = fine.slot_fluxes();
-    const std::size_t first_wall = fine.slots().first_wall();
+    const auto& flux = fine.wall_fluxes();
     for (std::size_t w = 0; w < level.wall_count(); ++w) {
-        const Vec<Dim> f =
-            flux[first_wall + w].template segment<Dim>(1) - p_inf * level.wall_area[w];
+        const Vec<Dim> f = flux[w].template segment<Dim>(1) - p_inf * level.wall_area[w];
         Vec3 force = Vec3::Zero();
         Vec3 arm = Vec3::Zero();
         for (int d = 0; d < Dim; ++d) {

@@ -56,14 +56,13 @@ template <int Dim> std::vector<double> wall_pressures(const LevelResidual<Dim>& 
     std::vector<double> p(level.cell_count());
     for (std::size_t i = 0; i < p.size(); ++i) p[i] = fine.gas().template primitive<Dim>(q[i]).p;
     std::vector<double> force(p.size(), 0.0), area(p.size(), 0.0);
-    const auto& flux = fine.slot_fluxes();
-    const std::size_t first_wall = fine.slots().first_wall();
+    const auto& flux = fine.wall_fluxes();
     for (std::size_t w = 0; w < level.wall_count(); ++w) {
         const double a = level.wall_area[w].norm();
         if (!(a > 0.0)) continue;
         const auto cell = static_cast<std::size_t>(level.wall_cell[w]);
         // The momentum flux through the area vector A is p_wall A: its normal part over |A|.
-        force[cell] += flux[first_wall + w].template segment<Dim>(1).dot(level.wall_area[w]) / a;
+        force[cell] += flux[w].template segment<Dim>(1).dot(level.wall_area[w]) / a;
         area[cell] += a;
     }
     for (std::size_t i = 0; i < p.size(); ++i)

@@ -32,9 +32,9 @@
 /// - Reconstruction points of cell c, where the solver evaluates the reconstructed state and
 ///   the limiters check it: the centroids of its interior faces (every face, in increasing face
 ///   index), then of its domain-box faces, then of its wall pieces of nonzero area (a piece of
-///   zero area carries no flux). Stored as point ids in the flux-slot numbering of
-///   discretization/flux_slots.hpp (face f; faces + b for box face b; faces + boxes + w for wall
-///   piece w), 4 B each; point_offsets(c) yields the offsets x_point - x_c from the level.
+///   zero area carries no flux). Stored as point ids numbering interior faces, then box faces,
+///   then walls (face f; faces + b for box face b; faces + boxes + w for wall piece w), 4 B
+///   each; point_offsets(c) yields the offsets x_point - x_c from the level.
 
 #include "solver/mesh/flow_level.hpp"
 #include "solver/physics/gas.hpp"

@@ -17,3 +17,6 @@ cartwheel_add_test(NAME test_multigrid SOURCES test_multigrid.cpp LABELS verific
 # small cut cells merged into neighbours (solver/mesh/small_cell_merging)
 cartwheel_add_test(NAME test_small_cell_merging SOURCES test_small_cell_merging.cpp LABELS unit verification
                    LIBRARIES cartwheel::solver cartwheel::mesher)
+# the residual's cell blocks (solver/discretization/cell_blocks)
+cartwheel_add_test(NAME test_cell_blocks SOURCES test_cell_blocks.cpp LABELS unit
+                   LIBRARIES cartwheel::solver cartwheel::mesher)
