@@ -20,7 +20,9 @@ mkdir -p "$work"
 csv=$build/benchmarks/solver_rm1.csv
 echo "benchmark,case,metric,value,unit,threads,cells" > "$csv.tmp"
 cp "$top/cases/quickstart/case.toml" "$work/case.toml"
-[ -f "$work/rm1.cwm" ] || "$mesher" "$work/case.toml" -o "$work/rm1.cwm" -q
+# The mesh is reused unless the mesher or the case is newer (a stale mesh gives stale figures).
+[ "$work/rm1.cwm" -nt "$mesher" ] && [ "$work/rm1.cwm" -nt "$top/cases/quickstart/case.toml" ] ||
+  "$mesher" "$work/case.toml" -o "$work/rm1.cwm" -q
 
 median() { sort -g | awk '{a[NR]=$1} END {print a[int((NR+1)/2)]}'; }
 

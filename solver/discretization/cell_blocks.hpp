@@ -4,13 +4,14 @@
 /// and its faces sorted by block, so that the residual adds every flux straight into the
 /// cells it belongs to without two threads ever writing one cell:
 /// - an *inner* face (both cells in one block) is computed and added by that block's task;
-/// - a *cut* face (cells in two blocks: about one face in ten on RM-1's fine level) is
+/// - a *cut* face (cells in two blocks: the blocks' surfaces, a small share of the faces) is
 ///   computed once beforehand, and each of its two blocks adds it to its own cell;
 /// - a domain-box face or a wall piece belongs to its cell's block.
 /// Blocks have a fixed size, so every cell sums its fluxes in an order that does not depend on
 /// the thread count, and they are the unit a distributed-memory partition along the curve
-/// would hand out. Per cell this costs about 16 B of lists, against the 170 B of a flux slot
-/// per face side and a cell -> slots table.
+/// would hand out. On RM-1's fine level this costs about 40 B per cell (the lists, and the
+/// fluxes of the cut faces and walls), against about 175 B for a flux slot per face, box face
+/// and wall plus a cell -> slots table: 1076 -> 911 B per cell in all.
 
 #include "solver/mesh/flow_level.hpp"
 
@@ -39,10 +40,11 @@ struct CellBlocks {
     }
 };
 
-/// Cells per block for a level of `cells` cells: a 64th of them, within [512, 16384] (at
-/// least 64 blocks to share out on all but the coarsest levels, and blocks large enough that
-/// about one face in ten is cut on the fine one). It depends on the level alone, never on the
-/// thread count.
+/// Cells per block for a level of `cells` cells: a 64th of them, within [512, 16384] (64
+/// blocks to share out on all but the coarsest levels, and large blocks, hence few cut faces,
+/// on the fine one: on RM-1, medians of 3 runs on a noisy machine, 2.26 s per W-cycle with
+/// 16384 against 2.50 s with 4096).
+/// It depends on the level alone, never on the thread count.
 std::size_t default_cells_per_block(std::size_t cells);
 
 /// The blocks of `level`, `cells_per_block` cells each (0: default_cells_per_block).
