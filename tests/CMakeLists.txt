@@ -34,6 +34,13 @@ endfunction()
 add_subdirectory(unit)
 add_subdirectory(cli)
 
+# RM-1 static grid study (0.31M, 0.97M, 3.86M cells, 200 W-cycles each; about 40 min on 2
+# cores): C_A and C_l within 3% between the two finest, C_N and C_m reported.
+add_test(NAME rm1_grid_study
+         COMMAND ${PROJECT_SOURCE_DIR}/tests/validation/rm1_grid_study.sh --check)
+set_tests_properties(rm1_grid_study PROPERTIES LABELS "slow;validation" TIMEOUT 7200
+                     ENVIRONMENT CARTWHEEL_BUILD_DIR=${PROJECT_BINARY_DIR})
+
 # Style: clang-format over every tracked C++ file (skipped where clang-format is absent).
 find_program(CLANG_FORMAT_PROGRAM NAMES clang-format clang-format-14)
 if(CLANG_FORMAT_PROGRAM)
