@@ -23,13 +23,12 @@ struct MeshSummary {
     std::vector<std::size_t> leaves_per_level; ///< octree leaves (fluid, cut and solid)
     std::size_t leaves = 0;
     std::size_t cut_leaves = 0;
-    std::size_t split_leaves = 0; ///< cut leaves with more than one fluid region
-    std::size_t solid_leaves = 0; ///< removed
-    std::size_t slivers = 0;      ///< zero-volume fluid films (body faces in cell faces)
-    std::size_t sliver_walls = 0; ///< faces facing a sliver, turned into walls
-    std::size_t facet_walls =
-        0; ///< wall pieces, one per facet and control volume (and sliver face)
-    std::size_t merged_walls = 0;     ///< the mesh's wall pieces: those with coplanar ones merged
+    std::size_t split_leaves = 0;     ///< cut leaves with more than one fluid region
+    std::size_t solid_leaves = 0;     ///< removed
+    std::size_t slivers = 0;          ///< zero-volume fluid films (body faces in cell faces)
+    std::size_t sliver_walls = 0;     ///< faces facing a sliver, turned into walls
+    std::size_t facet_walls = 0;      ///< wall pieces, one per facet (or sliver face) and volume
+    std::size_t merged_walls = 0;     ///< the mesh's wall pieces, coplanar ones merged
     std::size_t seeded_cut_cells = 0; ///< cut cells whose corner status came from a ray vote
     std::vector<std::size_t> multigrid_cells; ///< control volumes per multigrid level
     double fluid_volume = 0.0;                ///< sum of the control volumes

@@ -25,7 +25,9 @@
 /// reproduces `step` array by array, and its content id is the one write_mesh(step) returns.
 /// Literal rows are stored as the arrays of a CartesianMesh (`literal`: the step's grid,
 /// provenance and components, and the literal rows of every table, indices in the step's
-/// numbering), so the file reuses the mesh's section layout.
+/// numbering), so the file reuses the mesh's section layout; their geometry (volumes,
+/// centroids, face areas and centroids, wall centroids) holds residuals against what the keys
+/// predict (geometry_residuals.hpp), decoded by apply_difference.
 ///
 /// Which base row a step row is compared with (it only decides the size, never correctness):
 /// cells by key; faces and walls among the base faces (walls) of the base twin of the step's
