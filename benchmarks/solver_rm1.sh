@@ -28,10 +28,13 @@ median() { sort -g | awk '{a[NR]=$1} END {print a[int((NR+1)/2)]}'; }
 
 run() { # label threads levels
   local label=$1 threads=$2 levels=$3 per_cycle=() mem=() cells=""
+  local levels_option=() # 0: every level of the mesh (the solver's default)
+  [ "$levels" -gt 0 ] && levels_option=(--multigrid-levels "$levels")
   for _ in $(seq "$repeat"); do
     local log
     log=$("$solver" "$work/case.toml" --mesh "$work/rm1.cwm" -o "$work/out" --cycles "$cycles" \
-          --threads "$threads" --multigrid-levels "$levels" 2>&1)
+          --threads "$threads" "${levels_option[@]}" 2>&1) ||
+      { tail -n 3 <<<"$log" >&2; exit 1; }
     per_cycle+=("$(sed -n 's/.*cost: \([0-9.]*\) s per cycle.*/\1/p' <<<"$log")")
     mem+=("$(sed -n 's/.*peak memory \([0-9]*\) bytes per cell.*/\1/p' <<<"$log")")
     cells=$(sed -n 's/.*solver: \([0-9]*\) cells,.*/\1/p' <<<"$log")
