@@ -52,17 +52,10 @@ template <int Dim> Grid<Dim> domain_grid(const DomainSettings& domain) {
 
 void release_free_memory();
 
-template <int Dim> double box_measure(const Box<Dim>& box) { return (box.hi - box.lo).prod(); }
-
 /// The Cartesian face `face` of `box` as a degenerate box.
 template <int Dim> Bounds<Dim> face_box(const Box<Dim>& box, int face) {
-    Bounds<Dim> f{box.lo, box.hi};
-    const int axis = face / 2;
-    if (face % 2 == 0)
-        f.hi[axis] = box.lo[axis];
-    else
-        f.lo[axis] = box.hi[axis];
-    return f;
+    const Box<Dim> f = box_face(box, face);
+    return Bounds<Dim>{f.lo, f.hi};
 }
 
 template <int Dim> double face_measure(const Box<Dim>& box, int axis) {
@@ -504,7 +497,7 @@ CartesianMesh<Dim> build_cut_cell_mesh(const Case& c, const Surface<Dim>& surfac
                 continue;
             }
             info.first_cv[i] = static_cast<std::int32_t>(mesh.volume.size());
-            add(box_measure(box), 0.5 * (box.lo + box.hi), 0, 0);
+            add(box_measure(box), box_centre(box), 0, 0);
             continue;
         }
         const StoredCutCell<Dim> cell = cuts.cell(static_cast<std::size_t>(info.cut[i]));

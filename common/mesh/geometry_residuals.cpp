@@ -45,16 +45,6 @@ std::optional<Box<Dim>> box_of(const Grid<Dim>& grid, std::uint64_t morton, std:
     return grid.cell_box(key);
 }
 
-/// Face `face` (2 axis + side) of `box`, as the mesher's face_box: flat along the axis.
-template <int Dim> Box<Dim> face_of(Box<Dim> box, int face) {
-    const int axis = face / 2;
-    if (face % 2 == 0)
-        box.hi[axis] = box.lo[axis];
-    else
-        box.lo[axis] = box.hi[axis];
-    return box;
-}
-
 } // namespace
 
 template <int Dim> void toggle_cell_residuals(CartesianMesh<Dim>& m) {
@@ -64,8 +54,8 @@ template <int Dim> void toggle_cell_residuals(CartesianMesh<Dim>& m) {
     parallel_rows(n, [&](std::size_t i) {
         const std::optional<Box<Dim>> box = box_of(grid, m.morton[i], m.level[i]);
         if (!box) return;
-        toggle(m.volume[i], (box->hi - box->lo).prod());
-        toggle<Dim>(m.centroid[i], coords_of<Dim>(0.5 * (box->lo + box->hi)));
+        toggle(m.volume[i], box_measure(*box));
+        toggle<Dim>(m.centroid[i], coords_of<Dim>(box_centre(*box)));
     });
 }
 
@@ -89,21 +79,21 @@ void toggle_face_wall_residuals(CartesianMesh<Dim>& m, const CartesianMesh<Dim>&
         if (neighbour < 0) {
             const int side = -1 - neighbour;
             if (side >= 2 * Dim || side / 2 != axis) return;
-            if (const auto box = cell_box(owner)) face = face_of(*box, side);
+            if (const auto box = cell_box(owner)) face = box_face(*box, side);
         } else {
             const auto lower = cell_box(owner), upper = cell_box(neighbour);
             if (!lower || !upper) return;
             face = cells.level[static_cast<std::size_t>(owner)] >=
                            cells.level[static_cast<std::size_t>(neighbour)]
-                       ? face_of(*lower, 2 * axis + 1)
-                       : face_of(*upper, 2 * axis);
+                       ? box_face(*lower, 2 * axis + 1)
+                       : box_face(*upper, 2 * axis);
         }
         if (!face) return;
         double area = 1.0;
         for (int a = 0; a < Dim; ++a)
             if (a != axis) area *= face->hi[a] - face->lo[a];
         toggle(m.face_area[f], area);
-        toggle<Dim>(m.face_centroid[f], coords_of<Dim>(0.5 * (face->lo + face->hi)));
+        toggle<Dim>(m.face_centroid[f], coords_of<Dim>(box_centre(*face)));
     });
     parallel_rows(std::min(m.wall_cell.size(), m.wall_centroid.size()), [&](std::size_t w) {
         const std::int32_t c = m.wall_cell[w];

@@ -33,6 +33,22 @@ template <int Dim> struct Box {
     Vec<Dim> hi;
 };
 
+/// Volume (2D: area) and centre of `box`: an uncut cell's volume and centroid as the mesher
+/// stores them (and the mesh differences predict).
+template <int Dim> double box_measure(const Box<Dim>& box) { return (box.hi - box.lo).prod(); }
+template <int Dim> Vec<Dim> box_centre(const Box<Dim>& box) { return 0.5 * (box.lo + box.hi); }
+
+/// The Cartesian face `face` (2 axis + side) of `box`, as a box flat along the axis: the
+/// face geometry the mesher gives a whole face (and the mesh differences predict).
+template <int Dim> Box<Dim> box_face(Box<Dim> box, int face) {
+    const int axis = face / 2;
+    if (face % 2 == 0)
+        box.hi[axis] = box.lo[axis];
+    else
+        box.lo[axis] = box.hi[axis];
+    return box;
+}
+
 /// The root box and the key space of one domain. Cheap to copy; owns no cells.
 template <int Dim> class Grid {
   public:
