@@ -14,7 +14,7 @@ SpatialScheme spatial_scheme_of(const SolverSettings& s) {
 MultigridSettings multigrid_settings_of(const SolverSettings& s, int dimension) {
     MultigridSettings m;
     m.rk_coefficients = s.rk_coefficients;
-    m.cfl = s.cfl;
+    m.cfl = s.cfl.value_or(default_cfl(dimension));
     m.w_cycle = s.cycle == "W";
     m.pre_smoothing = s.pre_smoothing;
     m.post_smoothing = s.post_smoothing;

@@ -202,7 +202,7 @@ struct SolverSettings {
     std::string limiter =
         "venkatakrishnan";          ///< venkatakrishnan, van_albada, barth_jespersen, minmod, none
     double venkatakrishnan_k = 5.0; ///< Venkatakrishnan's K (> 0)
-    double cfl = 2.0;               ///< pseudo-time CFL number of the Runge-Kutta smoother
+    std::optional<double> cfl; ///< pseudo-time CFL number of the smoother (default per dimension)
     std::vector<double> rk_coefficients{0.0695, 0.1602, 0.2898, 0.5060, 1.0}; ///< stage alphas
     int multigrid_levels = 0;   ///< levels used, the fine one included; 0: all in the mesh
     std::string cycle = "W";    ///< "V" or "W"

@@ -14,7 +14,7 @@ SolverSettings read_solver(std::optional<TomlTable>& table) {
     s.limiter = t.choice_or("limiter", s.limiter,
                             {"venkatakrishnan", "van_albada", "barth_jespersen", "minmod", "none"});
     s.venkatakrishnan_k = t.number_or("venkatakrishnan_k", s.venkatakrishnan_k, Range::positive());
-    s.cfl = t.number_or("cfl", s.cfl, Range{0.0, 100.0, true, false});
+    s.cfl = t.optional_number("cfl", Range{0.0, 100.0, true, false});
     if (t.has("rk_coefficients")) {
         s.rk_coefficients = t.numbers("rk_coefficients", 0, Range{0.0, 1.0, true, false});
         if (s.rk_coefficients.size() > 8) t.fail("rk_coefficients", "at most 8 stages");

@@ -41,6 +41,11 @@ struct MultigridSettings {
 /// The default correction damping in `dim` dimensions (see MultigridSettings).
 inline double default_correction_damping(int dim) { return dim == 3 ? 0.8 : 1.0; }
 
+/// The default pseudo-time CFL number in `dim` dimensions. On 3D RM-1 at M 1.6, 150 W-cycles
+/// reach 5.05 orders with 3 against 4.75 with 2 (0.97M cells; 0.31M: 5.07 against 4.28), and 4
+/// stalls (4.17 orders at 0.31M); 2D keeps 2, which the NACA 0012 multigrid was tuned with.
+inline double default_cfl(int dim) { return dim == 3 ? 3.0 : 2.0; }
+
 template <int Dim> class Multigrid {
   public:
     using State = Conserved<Dim>;
