@@ -119,32 +119,35 @@ typename LevelResidual<Dim>::State LevelResidual<Dim>::interior_flux(std::size_t
     return a * numerical_flux<Dim>(m_scheme.flux, m_gas, left, right, n, 0.0);
 }
 
+template <int Dim> template <class GhostOf> typename LevelResidual<Dim>::State
+LevelResidual<Dim>::ghost_flux(std::size_t cell, const std::vector<Vec<Dim>>& centroids,
+                               std::size_t k, const Vec<Dim>& area, GhostOf ghost_of) const {
+    const double a = area.norm();
+    if (!(a > 0.0)) return State::Zero(); // a wall piece of zero area carries nothing
+    const Vec<Dim> n = area / a;
+    const Primitive<Dim> inside = cell_face_state(cell, centroids, k);
+    return a * numerical_flux<Dim>(m_scheme.flux, m_gas, inside, ghost_of(inside, n), n, 0.0);
+}
+
 template <int Dim>
 typename LevelResidual<Dim>::State LevelResidual<Dim>::boundary_flux(std::size_t b) const {
     const FlowLevel<Dim>& L = m_level;
-    const auto cell = static_cast<std::size_t>(L.boundary_cell[b]);
-    const Vec<Dim>& area = L.boundary_area[b];
-    const double a = area.norm();
-    const Vec<Dim> n = area / a;
-    const Primitive<Dim> inside = cell_face_state(cell, L.boundary_centroid, b);
-    const Primitive<Dim> ghost =
-        m_boundary.symmetry[L.boundary_side[b]]
-            ? wall_ghost_state<Dim>(inside, n, Vec<Dim>::Zero())
-            : farfield_ghost_state<Dim>(m_gas, inside, m_boundary.freestream, n);
-    return a * numerical_flux<Dim>(m_scheme.flux, m_gas, inside, ghost, n, 0.0);
+    const bool symmetry = m_boundary.symmetry[L.boundary_side[b]];
+    return ghost_flux(static_cast<std::size_t>(L.boundary_cell[b]), L.boundary_centroid, b,
+                      L.boundary_area[b], [&](const Primitive<Dim>& inside, const Vec<Dim>& n) {
+                          return symmetry ? wall_ghost_state<Dim>(inside, n, Vec<Dim>::Zero())
+                                          : farfield_ghost_state<Dim>(m_gas, inside,
+                                                                      m_boundary.freestream, n);
+                      });
 }
 
 template <int Dim>
 typename LevelResidual<Dim>::State LevelResidual<Dim>::wall_flux(std::size_t w) const {
     const FlowLevel<Dim>& L = m_level;
-    const auto cell = static_cast<std::size_t>(L.wall_cell[w]);
-    const Vec<Dim>& area = L.wall_area[w];
-    const double a = area.norm();
-    if (!(a > 0.0)) return State::Zero();
-    const Vec<Dim> n = area / a;
-    const Primitive<Dim> inside = cell_face_state(cell, L.wall_centroid, w);
-    const Primitive<Dim> ghost = wall_ghost_state<Dim>(inside, n, Vec<Dim>::Zero());
-    return a * numerical_flux<Dim>(m_scheme.flux, m_gas, inside, ghost, n, 0.0);
+    return ghost_flux(static_cast<std::size_t>(L.wall_cell[w]), L.wall_centroid, w, L.wall_area[w],
+                      [](const Primitive<Dim>& inside, const Vec<Dim>& n) {
+                          return wall_ghost_state<Dim>(inside, n, Vec<Dim>::Zero());
+                      });
 }
 
 template <int Dim> void LevelResidual<Dim>::residual(const std::vector<State>& q,

@@ -103,6 +103,11 @@ template <int Dim> class LevelResidual {
     State interior_flux(std::size_t f) const;
     State boundary_flux(std::size_t b) const;
     State wall_flux(std::size_t w) const;
+    /// Flux through `area` (zero if it has none) between the state of `cell` at point k of
+    /// `centroids` and the ghost state ghost_of(inside, unit normal).
+    template <class GhostOf> State ghost_flux(std::size_t cell,
+                                              const std::vector<Vec<Dim>>& centroids, std::size_t k,
+                                              const Vec<Dim>& area, GhostOf ghost_of) const;
 
     CellBlocks m_blocks;
     std::vector<PrimitiveVector<Dim>> m_primitive;
