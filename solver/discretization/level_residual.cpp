@@ -99,24 +99,46 @@ Primitive<Dim> LevelResidual<Dim>::positive(std::size_t cell, PrimitiveVector<Di
     return to_primitive<Dim>(v);
 }
 
-template <int Dim>
+template <int Dim> template <class Body>
+void LevelResidual<Dim>::with_face_kernel(Body&& body) const {
+    auto with_flux = [&]<FaceValues V>() {
+        if (m_scheme.flux == FluxScheme::hllc)
+            body(FaceKernel<V, FluxScheme::hllc>{});
+        else
+            body(FaceKernel<V, FluxScheme::van_leer>{});
+    };
+    if (!m_reconstruction)
+        with_flux.template operator()<FaceValues::cell_value>();
+    else if (m_scheme.limiter == Limiter::van_albada)
+        with_flux.template operator()<FaceValues::van_albada_edge>();
+    else
+        with_flux.template operator()<FaceValues::limited_gradient>();
+}
+
+template <int Dim> template <class Kernel>
 typename LevelResidual<Dim>::State LevelResidual<Dim>::interior_flux(std::size_t f) const {
     const FlowLevel<Dim>& L = m_level;
     const auto owner = static_cast<std::size_t>(L.face_cells[f][0]);
     const auto neighbour = static_cast<std::size_t>(L.face_cells[f][1]);
     const Vec<Dim>& area = L.face_area[f];
     const double a = area.norm();
-    const Vec<Dim> n = area / a;
+    const Vec<Dim> n = area * (1.0 / a);
     Primitive<Dim> left, right;
-    if (m_reconstruction) {
+    if constexpr (Kernel::values == FaceValues::cell_value) {
+        left = to_primitive<Dim>(m_primitive[owner]);
+        right = to_primitive<Dim>(m_primitive[neighbour]);
+    } else if constexpr (Kernel::values == FaceValues::van_albada_edge) {
         const Vec<Dim>& x = L.face_centroid[f];
         left = positive(owner, face_value(owner, neighbour, x));
         right = positive(neighbour, face_value(neighbour, owner, x));
-    } else {
-        left = to_primitive<Dim>(m_primitive[owner]);
-        right = to_primitive<Dim>(m_primitive[neighbour]);
+    } else { // gradients stored limited: v + G (x - x_c)
+        const Vec<Dim>& x = L.face_centroid[f];
+        const auto& gradient = m_reconstruction->gradient;
+        left = positive(owner, m_primitive[owner] + gradient[owner] * (x - L.centroid[owner]));
+        right = positive(neighbour, m_primitive[neighbour] +
+                                        gradient[neighbour] * (x - L.centroid[neighbour]));
     }
-    return a * numerical_flux<Dim>(m_scheme.flux, m_gas, left, right, n, 0.0);
+    return a * numerical_flux<Kernel::flux, Dim>(m_gas, left, right, n, 0.0);
 }
 
 template <int Dim> template <class GhostOf> typename LevelResidual<Dim>::State
@@ -161,15 +183,20 @@ template <int Dim> void LevelResidual<Dim>::residual(const std::vector<State>& q
                       });
     if (update_reconstruction) update_reconstruction_now();
 
+    r.resize(cells);
+    with_face_kernel([&](auto kernel) { sum_fluxes<decltype(kernel)>(r); });
+}
+
+template <int Dim> template <class Kernel>
+void LevelResidual<Dim>::sum_fluxes(std::vector<State>& r) {
     const FlowLevel<Dim>& L = m_level;
     const CellBlocks& B = m_blocks;
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, B.cut_face.size(), 256),
                       [&](const tbb::blocked_range<std::size_t>& range) {
                           for (std::size_t k = range.begin(); k != range.end(); ++k)
                               m_cut_flux[k] =
-                                  interior_flux(static_cast<std::size_t>(B.cut_face[k]));
+                                  interior_flux<Kernel>(static_cast<std::size_t>(B.cut_face[k]));
                       });
-    r.resize(cells);
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, B.count(), 1), [&](const auto& range) {
         for (std::size_t b = range.begin(); b != range.end(); ++b) {
             for (std::size_t c = B.begin(b); c < B.end(b); ++c) r[c].setZero();
@@ -179,7 +206,7 @@ template <int Dim> void LevelResidual<Dim>::residual(const std::vector<State>& q
                     f(static_cast<std::size_t>(items[static_cast<std::size_t>(e)]));
             };
             each(B.inner_first, B.inner, [&](std::size_t f) {
-                const State flux = interior_flux(f);
+                const State flux = interior_flux<Kernel>(f);
                 r[static_cast<std::size_t>(L.face_cells[f][0])] += flux;
                 r[static_cast<std::size_t>(L.face_cells[f][1])] -= flux;
             });

@@ -99,8 +99,20 @@ template <int Dim> class LevelResidual {
     Gas m_gas;
     SpatialScheme m_scheme;
     BoundaryData<Dim> m_boundary;
+    /// How interior faces get their states: the cell value (first order), the cell's limited
+    /// gradient (stored limited), or van Albada's edge form. Fixed per level, so each face loop
+    /// is compiled for its case and flux scheme, with no branch on either per face.
+    enum class FaceValues { cell_value, limited_gradient, van_albada_edge };
+    template <FaceValues V, FluxScheme F> struct FaceKernel {
+        static constexpr FaceValues values = V;
+        static constexpr FluxScheme flux = F;
+    };
+    /// Calls body(FaceKernel<V, F>{}) with this level's V and F.
+    template <class Body> void with_face_kernel(Body&& body) const;
     /// Flux of interior face f, area included (positive out of the owner).
-    State interior_flux(std::size_t f) const;
+    template <class Kernel> State interior_flux(std::size_t f) const;
+    /// r = the sum of every flux out of each cell, R(Q) at the current primitives.
+    template <class Kernel> void sum_fluxes(std::vector<State>& r);
     State boundary_flux(std::size_t b) const;
     State wall_flux(std::size_t w) const;
     /// Flux through `area` (zero if it has none) between the state of `cell` at point k of

@@ -55,4 +55,16 @@ inline Conserved<Dim> numerical_flux(FluxScheme scheme, const Gas& gas, const Pr
     return van_leer_flux(gas, left, right, unit_normal, face_speed);
 }
 
+/// The same with the scheme fixed at compile time (the residual's face loops pick it once per
+/// sweep, so the flux inlines into the loop).
+template <FluxScheme Scheme, int Dim>
+inline Conserved<Dim> numerical_flux(const Gas& gas, const Primitive<Dim>& left,
+                                     const Primitive<Dim>& right, const Vec<Dim>& unit_normal,
+                                     double face_speed) {
+    if constexpr (Scheme == FluxScheme::hllc)
+        return hllc_flux(gas, left, right, unit_normal, face_speed);
+    else
+        return van_leer_flux(gas, left, right, unit_normal, face_speed);
+}
+
 } // namespace cartwheel

@@ -30,31 +30,39 @@ namespace cartwheel {
 namespace detail {
 
 /// Adds to `flux` the split flux F+ (Sign = +1) or F- (Sign = -1) of one state.
+/// Written for the residual's face loop. The regime is decided without the sound speed:
+/// |M| >= 1 exactly when rho q^2 >= gamma p, so a supersonic side (at M 1.6, most faces have
+/// one side all-crossing and the other none) costs neither the square root nor the division,
+/// and a mispredicted branch waits only for a few multiplications. In the subsonic regime
+/// the split pressure is p (M + Sign)^2 (2 - Sign M) / 4 (rho a^2 / gamma = p: no division).
 template <int Sign, int Dim>
 inline void add_van_leer_split_flux(const Gas& gas, const Primitive<Dim>& w,
                                     const Vec<Dim>& unit_normal, double face_speed,
                                     Conserved<Dim>& flux) {
     static_assert(Sign == 1 || Sign == -1);
-    const double a = gas.sound_speed(w);
     const double relative_normal_velocity = w.u.dot(unit_normal) - face_speed;
-    const double mach = relative_normal_velocity / a;
+    const bool supersonic =
+        w.rho * relative_normal_velocity * relative_normal_velocity >= gas.gamma * w.p; // |M| >= 1
+    const bool crossing = Sign * relative_normal_velocity > 0.0;
+    if (supersonic && !crossing) return; // no wave crosses the face in this half's direction
+    const double p_over_rho = w.p / w.rho;
     double mass_flux = 0.0;
     double pressure_part = 0.0;
-    if (Sign * mach >= 1.0) { // all waves cross the face in this half's direction
+    if (supersonic) { // all waves do
         mass_flux = w.rho * relative_normal_velocity;
         pressure_part = w.p;
-    } else if (Sign * mach <= -1.0) { // no wave does
-        return;
     } else {
-        const double shifted = mach + Sign;
-        mass_flux = Sign * 0.25 * w.rho * a * shifted * shifted;
-        pressure_part = mass_flux * a * (2.0 * Sign - mach) / gas.gamma;
+        const double a = std::sqrt(gas.gamma * p_over_rho);
+        const double mach = relative_normal_velocity / a;
+        const double quarter_shifted2 = 0.25 * (mach + Sign) * (mach + Sign);
+        mass_flux = Sign * w.rho * a * quarter_shifted2;
+        pressure_part = w.p * quarter_shifted2 * (2.0 - Sign * mach);
     }
+    const double enthalpy = gas.gamma / (gas.gamma - 1.0) * p_over_rho + 0.5 * w.u.squaredNorm();
     flux[0] += mass_flux;
     flux.template segment<Dim>(1) += mass_flux * w.u + pressure_part * unit_normal;
-    flux[Dim + 1] += mass_flux * gas.total_enthalpy(w) + pressure_part * face_speed;
+    flux[Dim + 1] += mass_flux * enthalpy + pressure_part * face_speed;
 }
-
 } // namespace detail
 
 /// Van Leer's forward split flux F+(w) through a face of unit normal `unit_normal` moving with

@@ -124,9 +124,8 @@ template <int Dim> void Multigrid<Dim>::cycle_from(std::size_t k) {
     for (auto& f : C.forcing) f.setZero();
     for (std::size_t i = 0; i < L.r.size(); ++i)
         C.forcing[static_cast<std::size_t>(parent[i])] += L.r[i];
-    std::vector<State> coarse_r;
-    C.residual->residual(C.q, coarse_r, true);
-    for_cells(C.q.size(), [&](std::size_t p) { C.forcing[p] -= coarse_r[p]; });
+    C.residual->residual(C.q, C.r_restricted, true);
+    for_cells(C.q.size(), [&](std::size_t p) { C.forcing[p] -= C.r_restricted[p]; });
     C.forced = true;
 
     const int visits = (m_settings.w_cycle && k + 2 < m_levels.size()) ? 2 : 1;

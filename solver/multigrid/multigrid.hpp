@@ -94,7 +94,9 @@ template <int Dim> class Multigrid {
     struct Level {
         const FlowLevel<Dim>* mesh = nullptr;
         std::unique_ptr<LevelResidual<Dim>> residual;
-        std::vector<State> q, q_start, q_restricted, forcing, r;
+        /// r_restricted: R of the restricted state (coarse levels; kept, so a cycle allocates
+        /// nothing).
+        std::vector<State> q, q_start, q_restricted, forcing, r, r_restricted;
         std::vector<double> lambda;
         bool forced = false;
     };
