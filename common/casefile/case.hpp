@@ -213,8 +213,9 @@ struct SolverSettings {
     /// dimension (1 in 2D, 0.8 in 3D: see solver/multigrid/multigrid.hpp).
     std::optional<double> correction_damping;
     /// Cut cells with a fluid volume below this fraction of their leaf box are solved merged
-    /// into a neighbour (solver/mesh/small_cell_merging.hpp); 0: no merging.
-    double small_cell_fraction = 0.0;
+    /// into a neighbour (solver/mesh/small_cell_merging.hpp); 0: no merging; unset: the
+    /// solver's default for the dimension (0.1 in 3D, none in 2D).
+    std::optional<double> small_cell_fraction;
     bool full_multigrid = false;    ///< start by converging on the coarse levels first
     int full_multigrid_cycles = 20; ///< cycles per coarse level of the full-multigrid start
 };

@@ -31,8 +31,7 @@ SolverSettings read_solver(std::optional<TomlTable>& table) {
     s.coarsest_smoothing = static_cast<int>(
         t.integer_or("coarsest_smoothing", s.coarsest_smoothing, Range::between(1, 100)));
     s.correction_damping = t.optional_number("correction_damping", Range{0.0, 1.0, true, false});
-    s.small_cell_fraction =
-        t.number_or("small_cell_fraction", s.small_cell_fraction, Range{0.0, 0.5, false, false});
+    s.small_cell_fraction = t.optional_number("small_cell_fraction", Range{0.0, 0.5, false, false});
     s.full_multigrid = t.boolean_or("full_multigrid", s.full_multigrid);
     s.full_multigrid_cycles = static_cast<int>(
         t.integer_or("full_multigrid_cycles", s.full_multigrid_cycles, Range::between(1, 10000)));

@@ -4,6 +4,7 @@
 #include "common/log/progress.hpp"
 #include "solver/loads/loads.hpp"
 #include "solver/mesh/flow_levels.hpp"
+#include "solver/mesh/small_cell_merging.hpp"
 #include "solver/multigrid/multigrid.hpp"
 #include "solver/output/csv_table.hpp"
 #include "solver/output/restart.hpp"
@@ -116,7 +117,7 @@ template <int Dim> SteadyReport solve_steady_on(const Case& c, const CartesianMe
     const Gas gas{c.freestream.gamma};
     std::vector<FlowLevel<Dim>> levels = make_flow_levels(
         mesh, options.multigrid_levels >= 0 ? options.multigrid_levels : c.solver.multigrid_levels,
-        c.solver.small_cell_fraction);
+        c.solver.small_cell_fraction.value_or(default_small_cell_fraction(Dim)));
     if (releasable) release_flow_geometry(*releasable);
     for (std::size_t k = 1; k < levels.size(); ++k) release_reconstruction_points(levels[k]);
     const BoundaryData<Dim> boundary = boundary_data_of<Dim>(c, gas);

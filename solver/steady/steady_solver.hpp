@@ -49,7 +49,9 @@ struct SteadyReport {
 };
 
 /// Runs the steady solve of `c` on `mesh`. `final_state`, if given, receives the fine
-/// conserved state (cell order of the mesh).
+/// conserved state per control volume of the fine flow level: per mesh cell, in the mesh's
+/// order, unless small cut cells were merged (then per control volume, as make_flow_levels
+/// with the same fraction numbers them).
 template <int Dim> SteadyReport solve_steady(const Case& c, const CartesianMesh<Dim>& mesh,
                                              const SteadyOptions& options,
                                              std::vector<Conserved<Dim>>* final_state = nullptr);

@@ -2,6 +2,7 @@
 // ../shared/reference/verification.md: M 2, 15 deg half-angle: surface Cp 0.2022, shock angle
 // 33.92 deg).
 #include "solver/mesh/flow_levels.hpp"
+#include "solver/mesh/small_cell_merging.hpp"
 #include "solver/steady/steady_solver.hpp"
 #include "tests/support/validation_table.hpp"
 #include "tests/unit/solver/solver_case.hpp"
@@ -61,7 +62,8 @@ residual_drop = 5.0
     EXPECT_TRUE(report.converged) << report.orders << " orders in " << report.cycles;
 
     const Gas gas{1.4};
-    const auto levels = make_flow_levels(mesh, 1);
+    // The solver's fine level: its control volumes, small cut cells merged by default.
+    const auto levels = make_flow_levels(mesh, 1, default_small_cell_fraction(3));
     const FlowLevel<3>& L = levels[0];
     const double p_inf = 1.0 / 1.4, q_inf = 0.5 * 2.0 * 2.0;
     const double tip_to_shoulder = 0.5 / std::tan(15.0 * degrees);
