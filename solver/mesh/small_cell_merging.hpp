@@ -36,8 +36,10 @@ struct CellMerging {
 
 /// The default fraction in `dim` dimensions. On 3D RM-1 at M 1.6 (CFL 3, 4 damped levels,
 /// 150 W-cycles) 0.1 takes the residual from 5.07 to 5.96 orders on 0.31M cells (2.5e-4 ->
-/// 3.6e-6), and MEDIUM on 0.97M; in 2D (NACA 0012 at M 0.8) merging slows the multigrid
-/// (5.69 orders in 150 cycles instead of 6.01), so 2D merges nothing unless asked.
+/// 3.6e-6); on 0.97M cells from 1.1e-3 to 4.7e-5 (4.95 orders against 5.05: the first
+/// cycle's residual, which unmerged slivers inflate, falls more). 0.25 gives 3.3e-5 there,
+/// 5.05 orders. In 2D (NACA 0012 at M 0.8) merging slows the multigrid (5.69 orders in 150
+/// cycles instead of 6.01), so 2D merges nothing unless asked.
 inline double default_small_cell_fraction(int dim) { return dim == 3 ? 0.1 : 0.0; }
 
 /// The merging of `mesh` for `fraction` (>= 0; 0: none, every cell its own volume). `fine` is
