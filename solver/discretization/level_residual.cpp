@@ -54,9 +54,9 @@ PrimitiveVector<Dim> LevelResidual<Dim>::face_value(std::size_t cell, const Vec<
     return m_primitive[cell] + r.gradient[cell] * offset; // gradients stored limited
 }
 
-template <int Dim> PrimitiveVector<Dim>
-LevelResidual<Dim>::face_value(std::size_t cell, std::size_t across, const Vec<Dim>& at) const {
-    if (!m_reconstruction || m_scheme.limiter != Limiter::van_albada) return face_value(cell, at);
+template <int Dim>
+PrimitiveVector<Dim> LevelResidual<Dim>::van_albada_face_value(std::size_t cell, std::size_t across,
+                                                               const Vec<Dim>& at) const {
     const Vec<Dim> offset = at - m_level.centroid[cell];
     const Vec<Dim> d = m_level.centroid[across] - m_level.centroid[cell];
     const double t = offset.dot(d) / d.squaredNorm();
@@ -129,8 +129,8 @@ typename LevelResidual<Dim>::State LevelResidual<Dim>::interior_flux(std::size_t
         right = to_primitive<Dim>(m_primitive[neighbour]);
     } else if constexpr (Kernel::values == FaceValues::van_albada_edge) {
         const Vec<Dim>& x = L.face_centroid[f];
-        left = positive(owner, face_value(owner, neighbour, x));
-        right = positive(neighbour, face_value(neighbour, owner, x));
+        left = positive(owner, van_albada_face_value(owner, neighbour, x));
+        right = positive(neighbour, van_albada_face_value(neighbour, owner, x));
     } else { // gradients stored limited: v + G (x - x_c)
         const Vec<Dim>& x = L.face_centroid[f];
         const auto& gradient = m_reconstruction->gradient;

@@ -85,8 +85,10 @@ template <int Dim> class LevelResidual {
 
     /// The state of `cell` reconstructed at `at` (cell-based limiter factors).
     PrimitiveVector<Dim> face_value(std::size_t cell, const Vec<Dim>& at) const;
-    /// The same on an interior face whose other cell is `across` (van Albada's edge form).
-    PrimitiveVector<Dim> face_value(std::size_t cell, std::size_t across, const Vec<Dim>& at) const;
+    /// The same on an interior face whose other cell is `across`, with van Albada's edge
+    /// limiter (second order with van Albada only).
+    PrimitiveVector<Dim> van_albada_face_value(std::size_t cell, std::size_t across,
+                                               const Vec<Dim>& at) const;
     /// The state of `cell` at the boundary face or wall `k` whose centroids are `centroids`
     /// (reconstructed and positive at second order; the cell value at first order).
     Primitive<Dim> cell_face_state(std::size_t cell, const std::vector<Vec<Dim>>& centroids,
