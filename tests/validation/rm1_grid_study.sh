@@ -8,8 +8,8 @@
 # BUILD/validation/rm1_grid_study.csv. With --check (the slow ctest), fails unless C_A and C_l
 # change by under 3% from the medium to the fine mesh (the paper's criterion) and C_A changes
 # less there than from the coarse to the medium mesh. C_N and C_m are reported, not asserted:
-# they do not converge yet at these sizes (not for the tails' resolution: refining them like
-# the canards moves C_m by 2% on the medium mesh; see docs/solver.md).
+# they do not converge yet at these sizes (not for the tails' or the body's resolution:
+# refining either alone moves C_m by 2% or less on the medium mesh; see docs/solver.md).
 #   [CARTWHEEL_BUILD_DIR=DIR] tests/validation/rm1_grid_study.sh [--check] [CYCLES]
 set -euo pipefail
 top=$(cd "$(dirname "$0")/../.." && pwd)
