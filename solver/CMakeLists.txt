@@ -25,3 +25,7 @@ cartwheel_stage(NAME solver
     output/vtk_solution.cpp
     settings.cpp
     steady/steady_solver.cpp)
+# std::sqrt without the errno check GCC otherwise emits around every sqrtsd (a compare and a
+# branch to libm for negative inputs; nothing reads errno from maths). The NACA 0012 M 0.8
+# solve on 1 thread, 5 alternated runs: medians 3.375 s -> 3.215 s (5%), identical results.
+target_compile_options(cartwheel_solver PRIVATE -fno-math-errno)

@@ -58,7 +58,7 @@ inline void add_van_leer_split_flux(const Gas& gas, const Primitive<Dim>& w,
         mass_flux = Sign * w.rho * a * quarter_shifted2;
         pressure_part = w.p * quarter_shifted2 * (2.0 - Sign * mach);
     }
-    const double enthalpy = gas.gamma / (gas.gamma - 1.0) * p_over_rho + 0.5 * w.u.squaredNorm();
+    const double enthalpy = gas.total_enthalpy(p_over_rho, w.u.squaredNorm());
     flux[0] += mass_flux;
     flux.template segment<Dim>(1) += mass_flux * w.u + pressure_part * unit_normal;
     flux[Dim + 1] += mass_flux * enthalpy + pressure_part * face_speed;

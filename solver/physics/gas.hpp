@@ -37,7 +37,11 @@ struct Gas {
         return std::sqrt(gamma * w.p / w.rho);
     }
     template <int Dim> double total_enthalpy(const Primitive<Dim>& w) const {
-        return gamma / (gamma - 1.0) * w.p / w.rho + 0.5 * w.u.squaredNorm();
+        return total_enthalpy(w.p / w.rho, w.u.squaredNorm());
+    }
+    /// The same from p / rho and |u|^2, for callers that already hold them.
+    double total_enthalpy(double p_over_rho, double speed_squared) const {
+        return gamma / (gamma - 1.0) * p_over_rho + 0.5 * speed_squared;
     }
     template <int Dim> Conserved<Dim> conserved(const Primitive<Dim>& w) const {
         Conserved<Dim> q;
