@@ -121,8 +121,6 @@ typename LevelResidual<Dim>::State LevelResidual<Dim>::interior_flux(std::size_t
     const auto owner = static_cast<std::size_t>(L.face_cells[f][0]);
     const auto neighbour = static_cast<std::size_t>(L.face_cells[f][1]);
     const Vec<Dim>& area = L.face_area[f];
-    const double a = area.norm();
-    const Vec<Dim> n = area * (1.0 / a);
     Primitive<Dim> left, right;
     if constexpr (Kernel::values == FaceValues::cell_value) {
         left = to_primitive<Dim>(m_primitive[owner]);
@@ -138,7 +136,12 @@ typename LevelResidual<Dim>::State LevelResidual<Dim>::interior_flux(std::size_t
         right = positive(neighbour, m_primitive[neighbour] +
                                         gradient[neighbour] * (x - L.centroid[neighbour]));
     }
-    return a * numerical_flux<Kernel::flux, Dim>(m_gas, left, right, n, 0.0);
+    if constexpr (Kernel::flux == FluxScheme::van_leer) {
+        return van_leer_face_flux(m_gas, left, right, area, 0.0); // needs no unit normal
+    } else {
+        const double a = area.norm();
+        return a * numerical_flux<Kernel::flux, Dim>(m_gas, left, right, area * (1.0 / a), 0.0);
+    }
 }
 
 template <int Dim> template <class GhostOf> typename LevelResidual<Dim>::State

@@ -29,39 +29,45 @@ namespace cartwheel {
 
 namespace detail {
 
-/// Adds to `flux` the split flux F+ (Sign = +1) or F- (Sign = -1) of one state.
-/// Written for the residual's face loop. The regime is decided without the sound speed:
-/// |M| >= 1 exactly when rho q^2 >= gamma p, so a supersonic side (at M 1.6, most faces have
-/// one side all-crossing and the other none) costs neither the square root nor the division,
-/// and a mispredicted branch waits only for a few multiplications. In the subsonic regime
-/// the split pressure is p (M + Sign)^2 (2 - Sign M) / 4 (rho a^2 / gamma = p: no division).
+/// Adds to `flux` the split flux F+ (Sign = +1) or F- (Sign = -1) of one state through a face
+/// of area vector `area` = |A| n, with `area_squared` = |A|^2 and `volume_rate` = s |A| (the
+/// volume the moving face sweeps per unit time): |A| times the per-unit-area split flux. With
+/// area = n, area_squared = 1 and volume_rate = s it is the per-unit-area flux itself.
+/// Written for the residual's face loop:
+/// - The regime is decided without a square root: |M| >= 1 exactly when
+///   rho q_A^2 >= gamma p |A|^2, with q_A = u . A - s |A| = q |A|. At M 1.6 most faces have
+///   one side all-crossing and the other none, and those sides cost no square root and no
+///   division; a mispredicted branch waits only for a few multiplications.
+/// - A subsonic side needs one square root, c |A| = sqrt(gamma (p / rho) |A|^2), and one
+///   division, M = q_A / (c |A|); its split pressure is p (M + Sign)^2 (2 - Sign M) / 4
+///   (rho c^2 / gamma = p).
+/// So a whole face's flux needs no unit normal, hence neither |A| nor a division by it.
 template <int Sign, int Dim>
-inline void add_van_leer_split_flux(const Gas& gas, const Primitive<Dim>& w,
-                                    const Vec<Dim>& unit_normal, double face_speed,
-                                    Conserved<Dim>& flux) {
+inline void add_van_leer_split_flux(const Gas& gas, const Primitive<Dim>& w, const Vec<Dim>& area,
+                                    double area_squared, double volume_rate, Conserved<Dim>& flux) {
     static_assert(Sign == 1 || Sign == -1);
-    const double relative_normal_velocity = w.u.dot(unit_normal) - face_speed;
-    const bool supersonic =
-        w.rho * relative_normal_velocity * relative_normal_velocity >= gas.gamma * w.p; // |M| >= 1
-    const bool crossing = Sign * relative_normal_velocity > 0.0;
+    const double relative_volume_flux = w.u.dot(area) - volume_rate; // q |A|
+    const bool supersonic = w.rho * relative_volume_flux * relative_volume_flux >=
+                            gas.gamma * w.p * area_squared; // |M| >= 1
+    const bool crossing = Sign * relative_volume_flux > 0.0;
     if (supersonic && !crossing) return; // no wave crosses the face in this half's direction
     const double p_over_rho = w.p / w.rho;
-    double mass_flux = 0.0;
-    double pressure_part = 0.0;
-    if (supersonic) { // all waves do
-        mass_flux = w.rho * relative_normal_velocity;
-        pressure_part = w.p;
+    double mass_flux = 0.0;       // |A| times the split mass flux
+    double pressure_factor = 1.0; // split pressure / p
+    if (supersonic) {             // all waves do
+        mass_flux = w.rho * relative_volume_flux;
     } else {
-        const double a = std::sqrt(gas.gamma * p_over_rho);
-        const double mach = relative_normal_velocity / a;
+        const double sound_times_area = std::sqrt(gas.gamma * p_over_rho * area_squared);
+        const double mach = relative_volume_flux / sound_times_area;
         const double quarter_shifted2 = 0.25 * (mach + Sign) * (mach + Sign);
-        mass_flux = Sign * w.rho * a * quarter_shifted2;
-        pressure_part = w.p * quarter_shifted2 * (2.0 - Sign * mach);
+        mass_flux = Sign * w.rho * sound_times_area * quarter_shifted2;
+        pressure_factor = quarter_shifted2 * (2.0 - Sign * mach);
     }
+    const double split_pressure = w.p * pressure_factor;
     const double enthalpy = gas.total_enthalpy(p_over_rho, w.u.squaredNorm());
     flux[0] += mass_flux;
-    flux.template segment<Dim>(1) += mass_flux * w.u + pressure_part * unit_normal;
-    flux[Dim + 1] += mass_flux * enthalpy + pressure_part * face_speed;
+    flux.template segment<Dim>(1) += mass_flux * w.u + split_pressure * area;
+    flux[Dim + 1] += mass_flux * enthalpy + split_pressure * volume_rate;
 }
 } // namespace detail
 
@@ -72,7 +78,7 @@ template <int Dim>
 inline Conserved<Dim> van_leer_forward_flux(const Gas& gas, const Primitive<Dim>& w,
                                             const Vec<Dim>& unit_normal, double face_speed) {
     Conserved<Dim> flux = Conserved<Dim>::Zero();
-    detail::add_van_leer_split_flux<+1>(gas, w, unit_normal, face_speed, flux);
+    detail::add_van_leer_split_flux<+1>(gas, w, unit_normal, 1.0, face_speed, flux);
     return flux;
 }
 
@@ -82,7 +88,7 @@ template <int Dim>
 inline Conserved<Dim> van_leer_backward_flux(const Gas& gas, const Primitive<Dim>& w,
                                              const Vec<Dim>& unit_normal, double face_speed) {
     Conserved<Dim> flux = Conserved<Dim>::Zero();
-    detail::add_van_leer_split_flux<-1>(gas, w, unit_normal, face_speed, flux);
+    detail::add_van_leer_split_flux<-1>(gas, w, unit_normal, 1.0, face_speed, flux);
     return flux;
 }
 
@@ -94,8 +100,22 @@ template <int Dim> inline Conserved<Dim> van_leer_flux(const Gas& gas, const Pri
                                                        const Vec<Dim>& unit_normal,
                                                        double face_speed) {
     Conserved<Dim> flux = Conserved<Dim>::Zero();
-    detail::add_van_leer_split_flux<+1>(gas, left, unit_normal, face_speed, flux);
-    detail::add_van_leer_split_flux<-1>(gas, right, unit_normal, face_speed, flux);
+    detail::add_van_leer_split_flux<+1>(gas, left, unit_normal, 1.0, face_speed, flux);
+    detail::add_van_leer_split_flux<-1>(gas, right, unit_normal, 1.0, face_speed, flux);
+    return flux;
+}
+
+/// The paper's flux through a whole face: |A| F+(left) + |A| F-(right) for the face of area
+/// vector `area` = |A| n (n from left to right) sweeping `volume_rate` = s |A| per unit time.
+/// Equal to |A| van_leer_flux(gas, left, right, n, s) up to rounding, without computing n.
+template <int Dim>
+inline Conserved<Dim> van_leer_face_flux(const Gas& gas, const Primitive<Dim>& left,
+                                         const Primitive<Dim>& right, const Vec<Dim>& area,
+                                         double volume_rate) {
+    const double area_squared = area.squaredNorm();
+    Conserved<Dim> flux = Conserved<Dim>::Zero();
+    detail::add_van_leer_split_flux<+1>(gas, left, area, area_squared, volume_rate, flux);
+    detail::add_van_leer_split_flux<-1>(gas, right, area, area_squared, volume_rate, flux);
     return flux;
 }
 

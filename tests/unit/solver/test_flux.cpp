@@ -353,6 +353,30 @@ TYPED_TEST(FluxTest, StrongJumpsStayFinite) {
     }
 }
 
+// The whole-face form the residual calls (area vector A = |A| n, swept volume rate s |A|)
+// is |A| times the per-unit-area flux, on both sides of the sonic points and on a moving
+// face, for areas from 1e-9 to 1e3 (cut-cell slivers to coarse faces), with no unit normal.
+TYPED_TEST(FluxTest, VanLeerFaceFluxIsAreaTimesUnitFlux) {
+    constexpr int Dim = TypeParam::value;
+    const Vec<Dim> n = tilted_normal<Dim>();
+    for (const double magnitude : {1e-9, 0.37, 1e3}) {
+        for (const double s : {0.0, 0.35, -0.8}) {
+            for (const double mach : {-2.5, -1.0, -0.999, -0.6, 0.0, 0.2, 0.999, 1.0, 1.7}) {
+                const auto left = state_with_relative_mach<Dim>(mach, s, n);
+                const auto right = state_with_relative_mach<Dim>(0.8 * mach - 0.1, s, n, 0.9, 1.1);
+                const Conserved<Dim> expected = magnitude * van_leer_flux(air, left, right, n, s);
+                const Conserved<Dim> got =
+                    van_leer_face_flux(air, left, right, Vec<Dim>(magnitude * n), magnitude * s);
+                for (int k = 0; k < Dim + 2; ++k)
+                    EXPECT_NEAR(got[k], expected[k],
+                                1e-14 * magnitude *
+                                    std::max(1.0, std::abs(expected[k] / magnitude)))
+                        << "|A|=" << magnitude << " s=" << s << " M=" << mach << " component " << k;
+            }
+        }
+    }
+}
+
 TYPED_TEST(FluxTest, DispatcherCallsTheNamedScheme) {
     constexpr int Dim = TypeParam::value;
     const Vec<Dim> n = tilted_normal<Dim>();
