@@ -7,6 +7,9 @@
 # Runs mesher + solver on tests/data/solver/naca0012_m08.toml (the multigrid test's case: 5.5k cells,
 # wall cells of 1/128 chord) REPEAT times per thread count (default 3), prints the medians and
 # writes BUILD/benchmarks/naca0012_su2.csv (benchmark,case,metric,value,unit,threads,cells).
+# Two smoothers: the default (5 Runge-Kutta stages, CFL 2 in 2D) and "rk3", a 3-stage smoother
+# at CFL 2.5 set in the case file (rk_coefficients = [0.1918, 0.4929, 1], docs/solver.md), which
+# converges in as few W-cycles with 3/5 of the residual evaluations.
 #   [CARTWHEEL_BUILD_DIR=DIR] benchmarks/naca0012_su2.sh [REPEAT]
 set -euo pipefail
 top=$(cd "$(dirname "$0")/.." && pwd)
@@ -20,18 +23,21 @@ mkdir -p "$work"
 csv=$build/benchmarks/naca0012_su2.csv
 # The case of the multigrid test, with the VTK output off (only loads and convergence count).
 { cat "$top/tests/data/solver/naca0012_m08.toml"; printf '[output]\nvtk_volume = false\nvtk_surface = false\n'; } \
-  > "$work/case.toml"
+  > "$work/default.toml"
+{ cat "$work/default.toml"; printf '[solver]\ncfl = 2.5\nrk_coefficients = [0.1918, 0.4929, 1.0]\n'; } \
+  > "$work/rk3.toml"
 echo "benchmark,case,metric,value,unit,threads,cells" > "$csv.tmp"
 median() { sort -g | awk '{a[NR]=$1} END {print a[int((NR+1)/2)]}'; }
 now() { date +%s.%N; }
 
+for smoother in default rk3; do
 for threads in 1 2; do
   totals=() meshes=() solves=()
   for _ in $(seq "$repeat"); do
     t0=$(now)
-    "$mesher" "$work/case.toml" -o "$work/naca.cwm" --threads "$threads" -q --multigrid-levels 8
+    "$mesher" "$work/$smoother.toml" -o "$work/naca.cwm" --threads "$threads" -q --multigrid-levels 8
     t1=$(now)
-    log=$("$solver" "$work/case.toml" --mesh "$work/naca.cwm" -o "$work/out" --threads "$threads" 2>&1)
+    log=$("$solver" "$work/$smoother.toml" --mesh "$work/naca.cwm" -o "$work/out" --threads "$threads" 2>&1)
     t2=$(now)
     meshes+=("$(awk -v a="$t0" -v b="$t1" 'BEGIN {print b - a}')")
     solves+=("$(awk -v a="$t1" -v b="$t2" 'BEGIN {print b - a}')")
@@ -46,19 +52,20 @@ for threads in 1 2; do
   s=$(printf '%s\n' "${solves[@]}" | median)
   t=$(printf '%s\n' "${totals[@]}" | median)
   su2=$([ "$threads" = 1 ] && echo 6.6 || echo 3.9)
-  printf 'threads %d: %d cells, mesh %.2f s + solve %.2f s = %.2f s (SU2 %.1f s, ratio %.2f; target %.2f s); %s cycles, %s orders; CL %s (SU2 0.3285, ref 0.35), CD %s\n' \
-    "$threads" "$cells" "$m" "$s" "$t" "$su2" "$(awk -v a="$t" -v b="$su2" 'BEGIN {print b / a}')" \
+  printf '%-7s threads %d: %d cells, mesh %.2f s + solve %.2f s = %.2f s (SU2 %.1f s, ratio %.2f; target %.2f s); %s cycles, %s orders; CL %s (SU2 0.3285, ref 0.35), CD %s\n' \
+    "$smoother" "$threads" "$cells" "$m" "$s" "$t" "$su2" "$(awk -v a="$t" -v b="$su2" 'BEGIN {print b / a}')" \
     "$(awk -v b="$su2" 'BEGIN {print b / 5}')" "$cycles" "$orders" "$cl" "$cd"
   {
-    echo "naca0012_su2,m0.8,mesh_seconds,$m,s,$threads,$cells"
-    echo "naca0012_su2,m0.8,solve_seconds,$s,s,$threads,$cells"
-    echo "naca0012_su2,m0.8,total_seconds,$t,s,$threads,$cells"
-    echo "naca0012_su2,m0.8,su2_over_cartwheel,$(awk -v a="$t" -v b="$su2" 'BEGIN {print b / a}'),ratio,$threads,$cells"
-    echo "naca0012_su2,m0.8,cycles,$cycles,count,$threads,$cells"
-    echo "naca0012_su2,m0.8,orders,$orders,orders,$threads,$cells"
-    echo "naca0012_su2,m0.8,CL,$cl,1,$threads,$cells"
-    echo "naca0012_su2,m0.8,CD,$cd,1,$threads,$cells"
+    echo "naca0012_su2,m0.8_$smoother,mesh_seconds,$m,s,$threads,$cells"
+    echo "naca0012_su2,m0.8_$smoother,solve_seconds,$s,s,$threads,$cells"
+    echo "naca0012_su2,m0.8_$smoother,total_seconds,$t,s,$threads,$cells"
+    echo "naca0012_su2,m0.8_$smoother,su2_over_cartwheel,$(awk -v a="$t" -v b="$su2" 'BEGIN {print b / a}'),ratio,$threads,$cells"
+    echo "naca0012_su2,m0.8_$smoother,cycles,$cycles,count,$threads,$cells"
+    echo "naca0012_su2,m0.8_$smoother,orders,$orders,orders,$threads,$cells"
+    echo "naca0012_su2,m0.8_$smoother,CL,$cl,1,$threads,$cells"
+    echo "naca0012_su2,m0.8_$smoother,CD,$cd,1,$threads,$cells"
   } >> "$csv.tmp"
+done
 done
 mv "$csv.tmp" "$csv"
 echo "wrote $csv"

@@ -5,7 +5,9 @@
 # the cost of one Runge-Kutta stage, REPEAT times each (default 1, the machine is slow); prints
 # the medians and writes BUILD/benchmarks/solver_rm1.csv (benchmark,case,metric,value,unit,
 # threads,cells). A single-grid cycle is pre_smoothing (2) Runge-Kutta steps of 5 stages plus
-# the residual the cycle is monitored by: 11 residual evaluations.
+# the residual the cycle is monitored by: 11 residual evaluations. Last, the W-cycle on 2 threads
+# with the 3-stage smoother (rk_coefficients = [0.1918, 0.4929, 1], same CFL: 7 evaluations),
+# which converges RM-1 in as many cycles (docs/solver.md).
 #   [CARTWHEEL_BUILD_DIR=DIR] benchmarks/solver_rm1.sh [CYCLES] [REPEAT]
 set -euo pipefail
 top=$(cd "$(dirname "$0")/.." && pwd)
@@ -20,19 +22,20 @@ mkdir -p "$work"
 csv=$build/benchmarks/solver_rm1.csv
 echo "benchmark,case,metric,value,unit,threads,cells" > "$csv.tmp"
 cp "$top/cases/quickstart/case.toml" "$work/case.toml"
+{ cat "$work/case.toml"; printf '\n[solver]\nrk_coefficients = [0.1918, 0.4929, 1.0]\n'; } > "$work/rk3.toml"
 # The mesh is reused unless the mesher or the case is newer (a stale mesh gives stale figures).
 [ "$work/rm1.cwm" -nt "$mesher" ] && [ "$work/rm1.cwm" -nt "$top/cases/quickstart/case.toml" ] ||
   "$mesher" "$work/case.toml" -o "$work/rm1.cwm" -q
 
 median() { sort -g | awk '{a[NR]=$1} END {print a[int((NR+1)/2)]}'; }
 
-run() { # label threads levels
-  local label=$1 threads=$2 levels=$3 per_cycle=() mem=() cells=""
+run() { # label threads levels [case file]
+  local label=$1 threads=$2 levels=$3 case_file=${4:-$work/case.toml} per_cycle=() mem=() cells=""
   local levels_option=() # 0: every level of the mesh (the solver's default)
   [ "$levels" -gt 0 ] && levels_option=(--multigrid-levels "$levels")
   for _ in $(seq "$repeat"); do
     local log
-    log=$("$solver" "$work/case.toml" --mesh "$work/rm1.cwm" -o "$work/out" --cycles "$cycles" \
+    log=$("$solver" "$case_file" --mesh "$work/rm1.cwm" -o "$work/out" --cycles "$cycles" \
           --threads "$threads" "${levels_option[@]}" 2>&1) ||
       { tail -n 3 <<<"$log" >&2; exit 1; }
     per_cycle+=("$(sed -n 's/.*cost: \([0-9.]*\) s per cycle.*/\1/p' <<<"$log")")
@@ -59,6 +62,7 @@ echo "solver on RM-1 (quickstart mesh), $cycles cycles, median of $repeat run(s)
 run w-cycle 1 0
 run w-cycle 2 0
 run single-grid 2 1
+run w-cycle-rk3 2 0 "$work/rk3.toml"
 speedup=$(awk -v a="$t_w_cycle_1" -v b="$t_w_cycle_2" 'BEGIN {printf "%.2f", a / b}')
 stage=$(awk -v t="$t_single_grid_2" -v c="$last_cells" 'BEGIN {printf "%.3f", 1e6 * t * 2 / 11 / c}')
 echo "speed-up 1 -> 2 threads: $speedup; one Runge-Kutta stage: $stage us x cores per cell"
