@@ -8,8 +8,9 @@
 # BUILD/validation/rm1_grid_study.csv. With --check (the slow ctest), fails unless C_A and C_l
 # change by under 3% from the medium to the fine mesh (the paper's criterion) and C_A changes
 # less there than from the coarse to the medium mesh. C_N and C_m are reported, not asserted:
-# they do not converge yet at these sizes (not for the tails' or the body's resolution:
-# refining either alone moves C_m by 2% or less on the medium mesh; see docs/solver.md).
+# they do not converge yet at these sizes: the canard-vortex shell's cell size is what moves
+# them (refined alone on the medium mesh it moves C_m by a third, the cone by 4%, the tails,
+# body or canards by 2% or less; tests/validation/rm1_refinement_probes.sh, docs/solver.md).
 #   [CARTWHEEL_BUILD_DIR=DIR] tests/validation/rm1_grid_study.sh [--check] [CYCLES]
 set -euo pipefail
 top=$(cd "$(dirname "$0")/../.." && pwd)
