@@ -9,7 +9,7 @@
 # writes BUILD/benchmarks/naca0012_su2.csv (benchmark,case,metric,value,unit,threads,cells).
 # Two smoothers: the default (5 Runge-Kutta stages, CFL 2 in 2D) and "rk3", a 3-stage smoother
 # at CFL 2.5 set in the case file (rk_coefficients = [0.1918, 0.4929, 1], docs/solver.md), which
-# converges in as few W-cycles with 3/5 of the residual evaluations.
+# converges in as few W-cycles with 7 fine-level residual evaluations a cycle instead of 11.
 #   [CARTWHEEL_BUILD_DIR=DIR] benchmarks/naca0012_su2.sh [REPEAT]
 set -euo pipefail
 top=$(cd "$(dirname "$0")/.." && pwd)
