@@ -179,7 +179,8 @@ template <int Dim> void LevelResidual<Dim>::residual(const std::vector<State>& q
                                                      std::vector<State>& r,
                                                      bool update_reconstruction) {
     const std::size_t cells = m_level.cell_count();
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, cells),
+    // Chunks of 1024 cells or more: a small coarse level is one task (see multigrid.cpp).
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, cells, 1024),
                       [&](const tbb::blocked_range<std::size_t>& range) {
                           for (std::size_t c = range.begin(); c != range.end(); ++c)
                               m_primitive[c] = as_primitive_vector<Dim>(m_gas.primitive<Dim>(q[c]));

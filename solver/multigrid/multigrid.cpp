@@ -8,8 +8,11 @@ namespace cartwheel {
 
 namespace {
 
+/// f(i) for every cell, in chunks of at least 1024 cells: a coarse level of a few hundred cells
+/// runs as one task (split finer, TBB's scheduling cost the 2D NACA 0012 case 27% of its
+/// 2-thread wall time).
 template <typename F> void for_cells(std::size_t n, F&& f) {
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n),
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 1024),
                       [&](const tbb::blocked_range<std::size_t>& range) {
                           for (std::size_t i = range.begin(); i != range.end(); ++i) f(i);
                       });
