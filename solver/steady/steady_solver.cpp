@@ -213,10 +213,17 @@ template <int Dim> SteadyReport solve_steady_on(const Case& c, const CartesianMe
         if (!norms.allFinite()) {
             const std::int64_t bad = first_non_finite<Dim>(mg.solution(), mg.residual(0));
             save_restart(last_good, cycle - 1);
-            const auto cell = static_cast<std::size_t>(std::max<std::int64_t>(bad, 0));
+            // Every value finite but the norm's sum of squares overflowed: name the cell of
+            // the largest density residual instead.
+            const std::size_t cell = bad >= 0 ? static_cast<std::size_t>(bad)
+                                              : worst_residual_cell<Dim>(mg.residual(0), levels[0]);
+            const std::string what =
+                bad >= 0 ? std::string("non-finite solution")
+                         : fmt::format("residual overflow (|R/V| = {:.3g})",
+                                       std::abs(mg.residual(0)[cell][0]) / levels[0].volume[cell]);
             const Vec<Dim>& x = levels[0].centroid[cell];
             throw NumericalFailure(
-                fmt::format("cycle {}: non-finite solution in cell {} at ({:.6g}){}", cycle, bad,
+                fmt::format("cycle {}: {} in cell {} at ({:.6g}){}", cycle, what, cell,
                             fmt::join(std::vector<double>(x.data(), x.data() + Dim), ", "),
                             writing ? fmt::format("; the state after cycle {} is in {}", cycle - 1,
                                                   restart_path.string())

@@ -293,7 +293,10 @@ TEST(SteadySolver, DivergenceStopsNamingCellAndCycleAfterSavingTheLastGoodState)
             solve_steady<2>(c, mesh, options, nullptr);
             ADD_FAILURE() << "a CFL of 60 must diverge";
         } catch (const NumericalFailure& e) {
-            EXPECT_THAT(std::string(e.what()), testing::HasSubstr("non-finite solution in cell"));
+            // A cell index that exists (not -1, as when only the norm overflowed).
+            EXPECT_THAT(std::string(e.what()),
+                        testing::ContainsRegex("cycle [0-9]+: (non-finite solution|residual "
+                                               "overflow .*) in cell [0-9]+ at \\("));
             EXPECT_TRUE(std::filesystem::exists(options.output_folder / "restart.cwr"));
         }
     });
