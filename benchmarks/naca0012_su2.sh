@@ -7,9 +7,11 @@
 # Runs mesher + solver on tests/data/solver/naca0012_m08.toml (the multigrid test's case: 5.5k cells,
 # wall cells of 1/128 chord) REPEAT times per thread count (default 3), prints the medians and
 # writes BUILD/benchmarks/naca0012_su2.csv (benchmark,case,metric,value,unit,threads,cells).
-# Two smoothers: the default (5 Runge-Kutta stages, CFL 2 in 2D) and "rk3", a 3-stage smoother
-# at CFL 2.5 set in the case file (rk_coefficients = [0.1918, 0.4929, 1], docs/solver.md), which
-# converges in as few W-cycles with 7 fine-level residual evaluations a cycle instead of 11.
+# Two smoothers: the default (5 Runge-Kutta stages, CFL 2 in 2D, 2 steps on the coarsest level)
+# and "rk3", set in the case file (docs/solver.md): 3 stages (rk_coefficients = [0.1918, 0.4929,
+# 1]: 7 fine-level residual evaluations a W-cycle instead of 11) at CFL 3 (3.5 converges too, 4
+# stalls), with 10 steps on the 109-cell coarsest level (77 W-cycles instead of 111 with 2; the
+# 5 stages gain fewer cycles, 137 -> 124 with 8 steps, than the steps cost).
 #   [CARTWHEEL_BUILD_DIR=DIR] benchmarks/naca0012_su2.sh [REPEAT]
 set -euo pipefail
 top=$(cd "$(dirname "$0")/.." && pwd)
@@ -24,7 +26,7 @@ csv=$build/benchmarks/naca0012_su2.csv
 # The case of the multigrid test, with the VTK output off (only loads and convergence count).
 { cat "$top/tests/data/solver/naca0012_m08.toml"; printf '[output]\nvtk_volume = false\nvtk_surface = false\n'; } \
   > "$work/default.toml"
-{ cat "$work/default.toml"; printf '[solver]\ncfl = 2.5\nrk_coefficients = [0.1918, 0.4929, 1.0]\n'; } \
+{ cat "$work/default.toml"; printf '[solver]\ncfl = 3\nrk_coefficients = [0.1918, 0.4929, 1.0]\ncoarsest_smoothing = 10\n'; } \
   > "$work/rk3.toml"
 echo "benchmark,case,metric,value,unit,threads,cells" > "$csv.tmp"
 median() { sort -g | awk '{a[NR]=$1} END {print a[int((NR+1)/2)]}'; }

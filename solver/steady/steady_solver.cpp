@@ -125,9 +125,11 @@ template <int Dim> SteadyReport solve_steady_on(const Case& c, const CartesianMe
     auto multigrid = std::make_unique<Multigrid<Dim>>(
         levels, gas, spatial_scheme_of(c.solver), boundary, multigrid_settings_of(c.solver, Dim));
     Multigrid<Dim>& mg = *multigrid;
-    spdlog::info("solver: {} cells, {} faces, {} walls; {} multigrid level(s)",
+    std::vector<std::size_t> level_cells;
+    for (const auto& level : levels) level_cells.push_back(level.cell_count());
+    spdlog::info("solver: {} cells, {} faces, {} walls; {} multigrid level(s) of {} cells",
                  levels[0].cell_count(), levels[0].face_count(), levels[0].wall_count(),
-                 levels.size());
+                 levels.size(), fmt::join(level_cells, ", "));
 
     SteadyReport report;
     report.levels = levels.size();
