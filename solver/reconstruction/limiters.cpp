@@ -39,15 +39,19 @@ template <int Dim> PrimitiveVector<Dim> as_vector(const Primitive<Dim>& w) {
 /// wall as if it were an extremum. volume^(1/Dim) only for a cell without neighbours.
 template <int Dim> double cell_size(const FlowLevel<Dim>& level,
                                     const LeastSquaresStencil<Dim>& stencil, std::size_t c) {
-    double h = 0.0;
+    double h2 = 0.0; // one root for the largest: the root is monotone and correctly rounded
     for (const std::int32_t n : stencil.neighbours(c))
-        h = std::max(h, (level.centroid[static_cast<std::size_t>(n)] - level.centroid[c]).norm());
-    if (h > 0.0) return h;
+        h2 = std::max(
+            h2, (level.centroid[static_cast<std::size_t>(n)] - level.centroid[c]).squaredNorm());
+    if (h2 > 0.0) return std::sqrt(h2);
     const double v = std::max(level.volume[c], 0.0);
     return Dim == 2 ? std::sqrt(v) : std::cbrt(v);
 }
 
-/// The factors of one cell (file comment of limiters.hpp).
+/// The factors of one cell (file comment of limiters.hpp). Every point factor is non-increasing
+/// in |d2| for a fixed d1 (where it is below 1: for y < 2), so the minimum over the points is
+/// the factor at the largest increment of each sign: two point factors per variable, not one
+/// per point (the points are 6 to 12 per cell in 3D).
 template <int Dim, class Value> PrimitiveVector<Dim>
 cell_factors(std::size_t c, const LeastSquaresStencil<Dim>& stencil, std::span<const Value> values,
              const PrimitiveGradient<Dim>& gradient, Limiter limiter, double eps) {
@@ -59,17 +63,20 @@ cell_factors(std::size_t c, const LeastSquaresStencil<Dim>& stencil, std::span<c
         highest = highest.cwiseMax(v);
         lowest = lowest.cwiseMin(v);
     }
-    const PrimitiveVector<Dim> room_up = highest - centre;  // >= 0
-    const PrimitiveVector<Dim> room_down = centre - lowest; // >= 0
-    PrimitiveVector<Dim> factor = PrimitiveVector<Dim>::Ones();
+    const PrimitiveVector<Dim> room_up = highest - centre;    // >= 0
+    const PrimitiveVector<Dim> room_down = centre - lowest;   // >= 0
+    PrimitiveVector<Dim> rise = PrimitiveVector<Dim>::Zero(); // the largest increment, >= 0
+    PrimitiveVector<Dim> fall = PrimitiveVector<Dim>::Zero(); // the most negative one, <= 0
     for (const Vec<Dim>& offset : stencil.point_offsets(c)) {
         const PrimitiveVector<Dim> increment = gradient * offset;
-        for (int k = 0; k < Dim + 2; ++k) {
-            const double d2 = increment[k];
-            if (d2 == 0.0) continue;
-            const double allowed = d2 > 0.0 ? room_up[k] : room_down[k];
-            factor[k] = std::min(factor[k], point_limiter(limiter, allowed, std::abs(d2), eps));
-        }
+        rise = rise.cwiseMax(increment);
+        fall = fall.cwiseMin(increment);
+    }
+    PrimitiveVector<Dim> factor = PrimitiveVector<Dim>::Ones();
+    for (int k = 0; k < Dim + 2; ++k) {
+        if (rise[k] > 0.0) factor[k] = point_limiter(limiter, room_up[k], rise[k], eps);
+        if (fall[k] < 0.0)
+            factor[k] = std::min(factor[k], point_limiter(limiter, room_down[k], -fall[k], eps));
     }
     return factor;
 }

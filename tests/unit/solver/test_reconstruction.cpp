@@ -716,6 +716,22 @@ TEST(Limiters, PointFactorsFollowTheirDefinitions) {
     }
 }
 
+// What the cell factors rely on (limiters.cpp): for a fixed allowed |d1| (and eps), a larger
+// extrapolated |d2| never gets a larger factor.
+TEST(Limiters, PointFactorsDoNotGrowWithTheIncrement) {
+    for (const Limiter l : cell_limiters)
+        for (const double allowed : {0.0, 1e-3, 0.3, 1.0})
+            for (const double eps : {0.0, 1e-3, 0.1, 1.0}) {
+                double previous = 1.0;
+                for (double d2 = 0.0; d2 < 20.0; d2 += 1e-3) {
+                    const double phi = point_limiter(l, allowed, d2, eps);
+                    ASSERT_LE(phi, previous) << limiter_name(l) << " allowed " << allowed << " eps "
+                                             << eps << " d2 " << d2;
+                    previous = phi;
+                }
+            }
+}
+
 TEST(Limiters, VanAlbadaIncrementIsASymmetricTvdAverage) {
     EXPECT_EQ(van_albada_increment(1.0, -1.0), 0.0);
     EXPECT_EQ(van_albada_increment(0.0, 1.0), 0.0);
@@ -885,6 +901,47 @@ TYPED_TEST(Reconstruction, BarthJespersenMinmodAndVanAlbadaAreMonotone) {
                 }
             }
             EXPECT_GT(limited, level.cell_count()); // rough data: the test is not vacuous
+        }
+    }
+}
+
+/// The factors by their definition: the minimum over every reconstruction point of the point
+/// factor (compute_limiters takes it at the largest increment of each sign instead).
+TYPED_TEST(Reconstruction, CellFactorsAreTheMinimumOverThePoints) {
+    constexpr int Dim = TypeParam::value;
+    for (const MeshKind kind : all_meshes) {
+        SCOPED_TRACE(mesh_name(kind));
+        const FlowLevel<Dim> level = make_level<Dim>(kind, 8);
+        const LeastSquaresStencil<Dim> stencil(level);
+        const auto values = random_values<Dim>(level.cell_count(), 13);
+        const auto g = gradients_of<Dim>(stencil, values);
+        for (const Limiter l : cell_limiters) {
+            const double k = 0.5; // eps^2 = (K h)^3 of the order of the increments
+            const auto phi = limiters_of<Dim>(level, stencil, values, g, l, k);
+            for (std::size_t c = 0; c < level.cell_count(); ++c) {
+                PrimitiveVector<Dim> highest = values[c], lowest = values[c];
+                double h = 0.0;
+                for (const std::int32_t n : stencil.neighbours(c)) {
+                    const auto j = static_cast<std::size_t>(n);
+                    highest = highest.cwiseMax(values[j]);
+                    lowest = lowest.cwiseMin(values[j]);
+                    h = std::max(h, (level.centroid[j] - level.centroid[c]).norm());
+                }
+                const double eps = l == Limiter::venkatakrishnan ? std::pow(k * h, 1.5) : 0.0;
+                PrimitiveVector<Dim> expected = PrimitiveVector<Dim>::Ones();
+                for (const Vec<Dim>& r : stencil.point_offsets(c)) {
+                    const PrimitiveVector<Dim> d2 = g[c] * r;
+                    for (int v = 0; v < Dim + 2; ++v) {
+                        if (d2[v] == 0.0) continue;
+                        const double allowed =
+                            d2[v] > 0.0 ? highest[v] - values[c][v] : values[c][v] - lowest[v];
+                        expected[v] =
+                            std::min(expected[v], point_limiter(l, allowed, std::abs(d2[v]), eps));
+                    }
+                }
+                ASSERT_LT((phi[c] - expected).cwiseAbs().maxCoeff(), 1e-14)
+                    << limiter_name(l) << " cell " << c;
+            }
         }
     }
 }
