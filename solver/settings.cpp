@@ -19,7 +19,7 @@ MultigridSettings multigrid_settings_of(const SolverSettings& s, int dimension) 
     m.pre_smoothing = s.pre_smoothing;
     m.post_smoothing = s.post_smoothing;
     m.coarsest_smoothing = s.coarsest_smoothing;
-    m.correction_damping = s.correction_damping.value_or(default_correction_damping(dimension));
+    m.correction_damping = s.correction_damping;
     return m;
 }
 

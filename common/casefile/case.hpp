@@ -209,9 +209,8 @@ struct SolverSettings {
     int pre_smoothing = 2;      ///< RK steps before restriction, per level
     int post_smoothing = 0;     ///< RK steps after prolongation, per level
     int coarsest_smoothing = 2; ///< RK steps on the coarsest level
-    /// Factor in (0, 1] on the coarse-grid correction; unset: the solver's default for the
-    /// dimension (1 in 2D, 0.8 in 3D: see solver/multigrid/multigrid.hpp).
-    std::optional<double> correction_damping;
+    /// Factor in (0, 1] on the coarse-grid correction (solver/multigrid/multigrid.hpp).
+    double correction_damping = 1.0;
     /// Cut cells with a fluid volume below this fraction of their leaf box are solved merged
     /// into a neighbour (solver/mesh/small_cell_merging.hpp); 0: no merging; unset: the
     /// solver's default for the dimension (0.1 in 3D, none in 2D).

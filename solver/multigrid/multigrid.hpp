@@ -30,16 +30,14 @@ struct MultigridSettings {
     int pre_smoothing = 2;
     int post_smoothing = 0;
     int coarsest_smoothing = 2;
-    /// Factor on the coarse-grid correction. Undamped (1) on 3D RM-1 at M 1.6 with 5 or 6
-    /// levels, the FAS cycle reaches a fixed point that is not the solution (the residual
-    /// freezes at 1.4 orders, at first order too); 0.8 converges (3.3 orders in 50 W-cycles,
-    /// second order, where 4 undamped levels give 3.2), while on the 2D NACA 0012 at M 0.8 it
-    /// slows convergence (5.7 instead of 6 orders in 150 cycles). Hence the defaults.
+    /// Factor on the coarse-grid correction. Before small cut cells were merged, the undamped
+    /// cycle froze on 3D RM-1 with 5 or 6 levels (at 1.4 orders) and 0.8 was the 3D default;
+    /// merged (the 3D default), undamped converges faster with 4 or 6 levels: 0.31M cells,
+    /// 3-stage smoother, 6 orders in 130 W-cycles (6 levels: 129) against 150 with 0.8; the
+    /// quickstart's 0.93M control volumes, 5.27 against 4.95 orders in 150. Damping also slows
+    /// the 2D NACA 0012 at M 0.8 (5.7 instead of 6 orders in 150 cycles).
     double correction_damping = 1.0;
 };
-
-/// The default correction damping in `dim` dimensions (see MultigridSettings).
-inline double default_correction_damping(int dim) { return dim == 3 ? 0.8 : 1.0; }
 
 /// The default pseudo-time CFL number in `dim` dimensions. On 3D RM-1 at M 1.6, 150 W-cycles
 /// reach 5.05 orders with 3 against 4.75 with 2 (0.97M cells; 0.31M: 5.07 against 4.28), and 4
