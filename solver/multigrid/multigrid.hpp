@@ -39,13 +39,15 @@ struct MultigridSettings {
     double correction_damping = 1.0;
 };
 
-/// The default pseudo-time CFL number in `dim` dimensions. On 3D RM-1 at M 1.6, 150 W-cycles
-/// reach 5.05 orders with 3 against 4.75 with 2 (0.97M cells; 0.31M: 5.07 against 4.28), and 4
-/// stalls (4.17 orders at 0.31M). 2D keeps 2: on the NACA 0012 at M 0.8 (5.5k cells) 6 orders
-/// take 137 W-cycles with 2, 112 with 3, 93 with 4 and 67 with 5 (6 diverges), but 4 stalls the
-/// M 2 wedge (2.95 orders in 400 cycles) and a finer NACA mesh (3.88 in 500), and 3 leaves the
-/// subsonic cylinder at 5.93 orders where 2 gives 6 (the tests' caps).
-inline double default_cfl(int dim) { return dim == 3 ? 3.0 : 2.0; }
+/// The default pseudo-time CFL number in `dim` dimensions. On 3D RM-1 at M 1.6 (small cut cells
+/// merged, undamped correction), 150 W-cycles on the quickstart's 0.93M control volumes reach
+/// 5.60 orders with 4 against 5.26 with 3, and the 0.31M mesh converges 6 orders in 109
+/// W-cycles against 130. (Unmerged and damped, 4 stalled at 4.17 orders at 0.31M.) 2D keeps 2: on
+/// the NACA 0012 at M 0.8 (5.5k cells) 6 orders take 137 W-cycles with 2, 112 with 3, 93 with 4 and
+/// 67 with 5 (6 diverges), but 4 stalls the M 2 wedge (2.95 orders in 400 cycles) and a finer NACA
+/// mesh (3.88 in 500), and 3 leaves the subsonic cylinder at 5.93 orders where 2 gives 6 (the
+/// tests' caps).
+inline double default_cfl(int dim) { return dim == 3 ? 4.0 : 2.0; }
 
 template <int Dim> class Multigrid {
   public:
