@@ -6,8 +6,9 @@
 # the medians and writes BUILD/benchmarks/solver_rm1.csv (benchmark,case,metric,value,unit,
 # threads,cells). A single-grid cycle is pre_smoothing (2) Runge-Kutta steps of 5 stages plus
 # the residual the cycle is monitored by: 11 residual evaluations. Last, the W-cycle on 2 threads
-# with the 3-stage smoother (rk_coefficients = [0.1918, 0.4929, 1], same CFL: 7 evaluations),
-# which converges RM-1 in as many cycles (docs/solver.md).
+# with the 3-stage smoother (rk_coefficients = [0.1918, 0.4929, 1]: 7 evaluations) at CFL 3
+# (it stalls at the 3D default of 4), where it converges RM-1 in as many cycles as the 5 stages
+# at 3 (docs/solver.md).
 #   [CARTWHEEL_BUILD_DIR=DIR] benchmarks/solver_rm1.sh [CYCLES] [REPEAT]
 set -euo pipefail
 top=$(cd "$(dirname "$0")/.." && pwd)
@@ -22,7 +23,7 @@ mkdir -p "$work"
 csv=$build/benchmarks/solver_rm1.csv
 echo "benchmark,case,metric,value,unit,threads,cells" > "$csv.tmp"
 cp "$top/cases/quickstart/case.toml" "$work/case.toml"
-{ cat "$work/case.toml"; printf '\n[solver]\nrk_coefficients = [0.1918, 0.4929, 1.0]\n'; } > "$work/rk3.toml"
+{ cat "$work/case.toml"; printf '\n[solver]\ncfl = 3\nrk_coefficients = [0.1918, 0.4929, 1.0]\n'; } > "$work/rk3.toml"
 # The mesh is reused unless the mesher or the case is newer (a stale mesh gives stale figures).
 [ "$work/rm1.cwm" -nt "$mesher" ] && [ "$work/rm1.cwm" -nt "$top/cases/quickstart/case.toml" ] ||
   "$mesher" "$work/case.toml" -o "$work/rm1.cwm" -q
