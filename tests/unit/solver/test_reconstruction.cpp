@@ -20,6 +20,7 @@
 #include <stdexcept>
 #include <string>
 #include <type_traits>
+#include <utility>
 #include <vector>
 
 using namespace cartwheel;
@@ -349,6 +350,18 @@ template <int Dim> std::vector<bool> interior_cells(const FlowLevel<Dim>& level)
     for (const std::int32_t c : level.boundary_cell) interior[static_cast<std::size_t>(c)] = false;
     for (const std::int32_t c : level.wall_cell) interior[static_cast<std::size_t>(c)] = false;
     return interior;
+}
+
+/// The lowest and highest value of each variable over cell c and its stencil neighbours.
+template <int Dim> std::pair<PrimitiveVector<Dim>, PrimitiveVector<Dim>>
+neighbourhood_bounds(const LeastSquaresStencil<Dim>& stencil,
+                     const std::vector<PrimitiveVector<Dim>>& values, std::size_t c) {
+    PrimitiveVector<Dim> lowest = values[c], highest = values[c];
+    for (const std::int32_t n : stencil.neighbours(c)) {
+        lowest = lowest.cwiseMin(values[static_cast<std::size_t>(n)]);
+        highest = highest.cwiseMax(values[static_cast<std::size_t>(n)]);
+    }
+    return {lowest, highest};
 }
 
 constexpr std::array<Limiter, 4> cell_limiters{Limiter::barth_jespersen, Limiter::minmod,
@@ -883,11 +896,7 @@ TYPED_TEST(Reconstruction, BarthJespersenMinmodAndVanAlbadaAreMonotone) {
             const double share = l == Limiter::minmod ? 0.5 : 1.0;
             std::size_t limited = 0;
             for (std::size_t c = 0; c < level.cell_count(); ++c) {
-                PrimitiveVector<Dim> highest = values[c], lowest = values[c];
-                for (const std::int32_t n : stencil.neighbours(c)) {
-                    highest = highest.cwiseMax(values[static_cast<std::size_t>(n)]);
-                    lowest = lowest.cwiseMin(values[static_cast<std::size_t>(n)]);
-                }
+                const auto [lowest, highest] = neighbourhood_bounds<Dim>(stencil, values, c);
                 limited += (phi[c].array() < 1.0).count();
                 EXPECT_TRUE((phi[c].array() >= 0.0).all() && (phi[c].array() <= 1.0).all());
                 for (const Vec<Dim>& r : stencil.point_offsets(c)) {
@@ -919,14 +928,12 @@ TYPED_TEST(Reconstruction, CellFactorsAreTheMinimumOverThePoints) {
             const double k = 0.5; // eps^2 = (K h)^3 of the order of the increments
             const auto phi = limiters_of<Dim>(level, stencil, values, g, l, k);
             for (std::size_t c = 0; c < level.cell_count(); ++c) {
-                PrimitiveVector<Dim> highest = values[c], lowest = values[c];
+                const auto [lowest, highest] = neighbourhood_bounds<Dim>(stencil, values, c);
                 double h = 0.0;
-                for (const std::int32_t n : stencil.neighbours(c)) {
-                    const auto j = static_cast<std::size_t>(n);
-                    highest = highest.cwiseMax(values[j]);
-                    lowest = lowest.cwiseMin(values[j]);
-                    h = std::max(h, (level.centroid[j] - level.centroid[c]).norm());
-                }
+                for (const std::int32_t n : stencil.neighbours(c))
+                    h = std::max(
+                        h,
+                        (level.centroid[static_cast<std::size_t>(n)] - level.centroid[c]).norm());
                 const double eps = l == Limiter::venkatakrishnan ? std::pow(k * h, 1.5) : 0.0;
                 PrimitiveVector<Dim> expected = PrimitiveVector<Dim>::Ones();
                 for (const Vec<Dim>& r : stencil.point_offsets(c)) {
