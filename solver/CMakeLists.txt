@@ -15,6 +15,7 @@ cartwheel_stage(NAME solver
     mesh/small_cell_merging.cpp
     reconstruction/least_squares.cpp
     reconstruction/limiters.cpp
+    flux/van_leer_batch.cpp
     discretization/cell_blocks.cpp
     discretization/level_residual.cpp
     multigrid/multigrid.cpp
@@ -29,3 +30,6 @@ cartwheel_stage(NAME solver
 # branch to libm for negative inputs; nothing reads errno from maths). The NACA 0012 M 0.8
 # solve on 1 thread, 5 alternated runs: medians 3.375 s -> 3.215 s (5%), identical results.
 target_compile_options(cartwheel_solver PRIVATE -fno-math-errno)
+# The batched van Leer flux is compiled once per instruction set (target_clones); without
+# fused multiply-adds every copy rounds alike, so results do not depend on the processor.
+set_source_files_properties(flux/van_leer_batch.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)

@@ -5,8 +5,10 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <utility>
 
 namespace cartwheel {
 
@@ -116,11 +118,11 @@ void LevelResidual<Dim>::with_face_kernel(Body&& body) const {
 }
 
 template <int Dim> template <class Kernel>
-typename LevelResidual<Dim>::State LevelResidual<Dim>::interior_flux(std::size_t f) const {
+void LevelResidual<Dim>::set_interior_states(std::size_t f, FaceStateBatch<Dim>& batch,
+                                             std::size_t k) const {
     const FlowLevel<Dim>& L = m_level;
     const auto owner = static_cast<std::size_t>(L.face_cells[f][0]);
     const auto neighbour = static_cast<std::size_t>(L.face_cells[f][1]);
-    const Vec<Dim>& area = L.face_area[f];
     Primitive<Dim> left, right;
     if constexpr (Kernel::values == FaceValues::cell_value) {
         left = to_primitive<Dim>(m_primitive[owner]);
@@ -136,11 +138,48 @@ typename LevelResidual<Dim>::State LevelResidual<Dim>::interior_flux(std::size_t
         right = positive(neighbour, m_primitive[neighbour] +
                                         gradient[neighbour] * (x - L.centroid[neighbour]));
     }
+    batch.set(k, left, right, L.face_area[f], 0.0);
+}
+
+template <int Dim> void LevelResidual<Dim>::set_wall_states(std::size_t w,
+                                                            FaceStateBatch<Dim>& batch,
+                                                            std::size_t k) const {
+    const FlowLevel<Dim>& L = m_level;
+    const Vec<Dim>& area = L.wall_area[w];
+    const double a = area.norm();
+    const Primitive<Dim> inside =
+        cell_face_state(static_cast<std::size_t>(L.wall_cell[w]), L.wall_centroid, w);
+    // A wall piece of zero area carries nothing: its own state on both sides gives zero flux.
+    const Primitive<Dim> ghost =
+        a > 0.0 ? wall_ghost_state<Dim>(inside, area / a, Vec<Dim>::Zero()) : inside;
+    batch.set(k, inside, ghost, area, 0.0);
+}
+
+template <int Dim> template <class Kernel>
+void LevelResidual<Dim>::compute_batch_fluxes(FaceStateBatch<Dim>& batch) const {
     if constexpr (Kernel::flux == FluxScheme::van_leer) {
-        return van_leer_face_flux(m_gas, left, right, area, 0.0); // needs no unit normal
+        van_leer_face_fluxes(m_gas, batch); // vectorised; needs no unit normal
     } else {
-        const double a = area.norm();
-        return a * numerical_flux<Kernel::flux, Dim>(m_gas, left, right, area * (1.0 / a), 0.0);
+        for (std::size_t k = 0; k < batch.size; ++k) {
+            const Vec<Dim> area = batch.area_vector(k);
+            const double a = area.norm();
+            const State flux = a > 0.0 ? State(a * numerical_flux<Kernel::flux, Dim>(
+                                                       m_gas, batch.state(0, k), batch.state(1, k),
+                                                       area * (1.0 / a), batch.volume_rate[k] / a))
+                                       : State::Zero();
+            for (int e = 0; e < Dim + 2; ++e) batch.flux[static_cast<std::size_t>(e)][k] = flux[e];
+        }
+    }
+}
+
+template <int Dim> template <class Kernel, class SetStates, class Use> void
+LevelResidual<Dim>::for_batched_fluxes(std::size_t count, SetStates set_states, Use use) const {
+    FaceStateBatch<Dim> batch;
+    for (std::size_t first = 0; first < count; first += FaceStateBatch<Dim>::capacity) {
+        batch.size = std::min(FaceStateBatch<Dim>::capacity, count - first);
+        for (std::size_t k = 0; k < batch.size; ++k) set_states(first + k, batch, k);
+        compute_batch_fluxes<Kernel>(batch);
+        for (std::size_t k = 0; k < batch.size; ++k) use(first + k, batch.flux_of(k));
     }
 }
 
@@ -166,15 +205,6 @@ typename LevelResidual<Dim>::State LevelResidual<Dim>::boundary_flux(std::size_t
                       });
 }
 
-template <int Dim>
-typename LevelResidual<Dim>::State LevelResidual<Dim>::wall_flux(std::size_t w) const {
-    const FlowLevel<Dim>& L = m_level;
-    return ghost_flux(static_cast<std::size_t>(L.wall_cell[w]), L.wall_centroid, w, L.wall_area[w],
-                      [](const Primitive<Dim>& inside, const Vec<Dim>& n) {
-                          return wall_ghost_state<Dim>(inside, n, Vec<Dim>::Zero());
-                      });
-}
-
 template <int Dim> void LevelResidual<Dim>::residual(const std::vector<State>& q,
                                                      std::vector<State>& r,
                                                      bool update_reconstruction) {
@@ -195,12 +225,17 @@ template <int Dim> template <class Kernel>
 void LevelResidual<Dim>::sum_fluxes(std::vector<State>& r) {
     const FlowLevel<Dim>& L = m_level;
     const CellBlocks& B = m_blocks;
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, B.cut_face.size(), 256),
-                      [&](const tbb::blocked_range<std::size_t>& range) {
-                          for (std::size_t k = range.begin(); k != range.end(); ++k)
-                              m_cut_flux[k] =
-                                  interior_flux<Kernel>(static_cast<std::size_t>(B.cut_face[k]));
-                      });
+    tbb::parallel_for(
+        tbb::blocked_range<std::size_t>(0, B.cut_face.size(), 256),
+        [&](const tbb::blocked_range<std::size_t>& range) {
+            for_batched_fluxes<Kernel>(
+                range.size(),
+                [&](std::size_t i, FaceStateBatch<Dim>& batch, std::size_t k) {
+                    set_interior_states<Kernel>(
+                        static_cast<std::size_t>(B.cut_face[range.begin() + i]), batch, k);
+                },
+                [&](std::size_t i, const State& flux) { m_cut_flux[range.begin() + i] = flux; });
+        });
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, B.count(), 1), [&](const auto& range) {
         for (std::size_t b = range.begin(); b != range.end(); ++b) {
             for (std::size_t c = B.begin(b); c < B.end(b); ++c) r[c].setZero();
@@ -209,11 +244,26 @@ void LevelResidual<Dim>::sum_fluxes(std::vector<State>& r) {
                 for (auto e = first[b]; e < first[b + 1]; ++e)
                     f(static_cast<std::size_t>(items[static_cast<std::size_t>(e)]));
             };
-            each(B.inner_first, B.inner, [&](std::size_t f) {
-                const State flux = interior_flux<Kernel>(f);
-                r[static_cast<std::size_t>(L.face_cells[f][0])] += flux;
-                r[static_cast<std::size_t>(L.face_cells[f][1])] -= flux;
-            });
+            // Block b's entries [first[b], first[b + 1]) of `items`, as a count and an accessor.
+            auto items_of = [b](const std::vector<std::int32_t>& first,
+                                const std::vector<std::int32_t>& items) {
+                const auto begin = static_cast<std::size_t>(first[b]);
+                return std::pair{static_cast<std::size_t>(first[b + 1]) - begin,
+                                 [&items, begin](std::size_t i) {
+                                     return static_cast<std::size_t>(items[begin + i]);
+                                 }};
+            };
+            const auto [inner_count, inner_face] = items_of(B.inner_first, B.inner);
+            for_batched_fluxes<Kernel>(
+                inner_count,
+                [&](std::size_t i, FaceStateBatch<Dim>& batch, std::size_t k) {
+                    set_interior_states<Kernel>(inner_face(i), batch, k);
+                },
+                [&](std::size_t i, const State& flux) {
+                    const std::size_t f = inner_face(i);
+                    r[static_cast<std::size_t>(L.face_cells[f][0])] += flux;
+                    r[static_cast<std::size_t>(L.face_cells[f][1])] -= flux;
+                });
             each(B.cut_first, B.cut_side, [&](std::size_t e) {
                 const std::size_t k = e / 2, side = e % 2;
                 const auto f = static_cast<std::size_t>(B.cut_face[k]);
@@ -226,10 +276,17 @@ void LevelResidual<Dim>::sum_fluxes(std::vector<State>& r) {
             each(B.boundary_first, B.boundary, [&](std::size_t k) {
                 r[static_cast<std::size_t>(L.boundary_cell[k])] += boundary_flux(k);
             });
-            each(B.wall_first, B.wall, [&](std::size_t w) {
-                m_wall_flux[w] = wall_flux(w);
-                r[static_cast<std::size_t>(L.wall_cell[w])] += m_wall_flux[w];
-            });
+            const auto [wall_count, wall] = items_of(B.wall_first, B.wall);
+            for_batched_fluxes<Kernel>(
+                wall_count,
+                [&](std::size_t i, FaceStateBatch<Dim>& batch, std::size_t k) {
+                    set_wall_states(wall(i), batch, k);
+                },
+                [&](std::size_t i, const State& flux) {
+                    const std::size_t w = wall(i);
+                    m_wall_flux[w] = flux;
+                    r[static_cast<std::size_t>(L.wall_cell[w])] += flux;
+                });
         }
     });
 }

@@ -4,7 +4,8 @@
 /// volume (not divided by its volume), so the semi-discrete equations are V dQ/dt = -R(Q).
 ///
 /// - Interior faces: the numerical flux (van Leer ALE splitting or HLLC) between the states
-///   reconstructed on either side at the face centroid.
+///   reconstructed on either side at the face centroid, gathered a batch of faces at a time
+///   so that the van Leer flux runs vectorised (solver/flux/van_leer_batch.hpp).
 /// - Domain-box faces: characteristic far field against the freestream, or a symmetry plane
 ///   (a wall at rest) on the sides the case names.
 /// - Wall pieces: the numerical flux between the state reconstructed at the wall centroid and
@@ -18,6 +19,7 @@
 
 #include "solver/discretization/cell_blocks.hpp"
 #include "solver/flux/numerical_flux.hpp"
+#include "solver/flux/van_leer_batch.hpp"
 #include "solver/mesh/flow_level.hpp"
 #include "solver/physics/gas.hpp"
 #include "solver/reconstruction/least_squares.hpp"
@@ -111,12 +113,22 @@ template <int Dim> class LevelResidual {
     };
     /// Calls body(FaceKernel<V, F>{}) with this level's V and F.
     template <class Body> void with_face_kernel(Body&& body) const;
-    /// Flux of interior face f, area included (positive out of the owner).
-    template <class Kernel> State interior_flux(std::size_t f) const;
+    /// Stores the two states of interior face f (owner left) as face k of `batch`.
+    template <class Kernel>
+    void set_interior_states(std::size_t f, FaceStateBatch<Dim>& batch, std::size_t k) const;
+    /// Stores wall piece w's reconstructed state (left) and its mirror image (right) as face
+    /// k of `batch`.
+    void set_wall_states(std::size_t w, FaceStateBatch<Dim>& batch, std::size_t k) const;
+    /// The flux of every face of `batch`, area included (van Leer: the vectorised loop; HLLC:
+    /// face by face; zero through a face of zero area).
+    template <class Kernel> void compute_batch_fluxes(FaceStateBatch<Dim>& batch) const;
+    /// use(i, flux) for i < count, a batch of faces at a time: set_states(i, batch, k) stores
+    /// face i's states as face k of the batch, and flux is its flux (out of the left state).
+    template <class Kernel, class SetStates, class Use>
+    void for_batched_fluxes(std::size_t count, SetStates set_states, Use use) const;
     /// r = the sum of every flux out of each cell, R(Q) at the current primitives.
     template <class Kernel> void sum_fluxes(std::vector<State>& r);
     State boundary_flux(std::size_t b) const;
-    State wall_flux(std::size_t w) const;
     /// Flux through `area` (zero if it has none) between the state of `cell` at point k of
     /// `centroids` and the ghost state ghost_of(inside, unit normal).
     template <class GhostOf> State ghost_flux(std::size_t cell,

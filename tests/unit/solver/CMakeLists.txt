@@ -1,6 +1,8 @@
 # Unit and verification tests of the solver's pieces (each links cartwheel::solver).
 # numerical fluxes (solver/flux) and boundary ghost states (solver/boundary): header-only
 cartwheel_add_test(NAME test_flux SOURCES test_flux.cpp test_boundary_states.cpp LABELS unit verification LIBRARIES Eigen3::Eigen)
+# the batched (vectorised) van Leer flux the residual's face loops call
+cartwheel_add_test(NAME test_van_leer_batch SOURCES test_van_leer_batch.cpp LABELS unit verification LIBRARIES cartwheel::solver)
 # least-squares gradients and limiters (solver/reconstruction)
 cartwheel_add_test(NAME test_reconstruction SOURCES test_reconstruction.cpp LABELS unit verification LIBRARIES cartwheel::solver)
 # the steady solver against exact solutions (meshes built in memory by the mesher library)
