@@ -89,16 +89,16 @@ Primitive<Dim> LevelResidual<Dim>::cell_face_state(std::size_t cell,
                                                    const std::vector<Vec<Dim>>& centroids,
                                                    std::size_t k) const {
     if (!m_reconstruction) return to_primitive<Dim>(m_primitive[cell]);
-    return positive(cell, face_value(cell, centroids[k]));
+    return to_primitive<Dim>(positive(cell, face_value(cell, centroids[k])));
 }
 
-template <int Dim>
-Primitive<Dim> LevelResidual<Dim>::positive(std::size_t cell, PrimitiveVector<Dim> v) const {
-    if (!(v[0] > 0.0) || !(v[Dim + 1] > 0.0)) {
+template <int Dim> PrimitiveVector<Dim>
+LevelResidual<Dim>::positive(std::size_t cell, const PrimitiveVector<Dim>& v) const {
+    if (!(v[0] > 0.0) || !(v[Dim + 1] > 0.0)) [[unlikely]] {
         m_fallbacks.fetch_add(1, std::memory_order_relaxed);
-        v = m_primitive[cell];
+        return m_primitive[cell];
     }
-    return to_primitive<Dim>(v);
+    return v;
 }
 
 template <int Dim> template <class Body>
@@ -123,10 +123,12 @@ void LevelResidual<Dim>::set_interior_states(std::size_t f, FaceStateBatch<Dim>&
     const FlowLevel<Dim>& L = m_level;
     const auto owner = static_cast<std::size_t>(L.face_cells[f][0]);
     const auto neighbour = static_cast<std::size_t>(L.face_cells[f][1]);
-    Primitive<Dim> left, right;
+    // Written into the batch as primitive vectors: no Primitive<Dim> in between (6% of an RM-1
+    // W-cycle on 2 threads in alternated runs).
+    PrimitiveVector<Dim> left, right;
     if constexpr (Kernel::values == FaceValues::cell_value) {
-        left = to_primitive<Dim>(m_primitive[owner]);
-        right = to_primitive<Dim>(m_primitive[neighbour]);
+        left = m_primitive[owner];
+        right = m_primitive[neighbour];
     } else if constexpr (Kernel::values == FaceValues::van_albada_edge) {
         const Vec<Dim>& x = L.face_centroid[f];
         left = positive(owner, van_albada_face_value(owner, neighbour, x));

@@ -96,7 +96,7 @@ template <int Dim> class LevelResidual {
     Primitive<Dim> cell_face_state(std::size_t cell, const std::vector<Vec<Dim>>& centroids,
                                    std::size_t k) const;
     /// `v` if its density and pressure are positive, else the cell's own value (counted).
-    Primitive<Dim> positive(std::size_t cell, PrimitiveVector<Dim> v) const;
+    PrimitiveVector<Dim> positive(std::size_t cell, const PrimitiveVector<Dim>& v) const;
     void update_reconstruction_now();
 
     const FlowLevel<Dim>& m_level;

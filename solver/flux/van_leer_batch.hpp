@@ -36,12 +36,16 @@ template <int Dim> struct FaceStateBatch {
     /// Output of van_leer_face_fluxes: |A| (F+(left) + F-(right)) per conserved variable.
     alignas(64) std::array<Column, Dim + 2> flux;
 
-    /// Stores face k's two states, area vector and volume rate (k < capacity).
-    void set(std::size_t k, const Primitive<Dim>& left, const Primitive<Dim>& right,
-             const Vec<Dim>& area_vector, double swept_volume_rate) {
+    /// The primitive vector (rho, u_1 .. u_Dim, p) of one state (the reconstruction's form).
+    using StateVector = Eigen::Matrix<double, Dim + 2, 1>;
+
+    /// Stores face k's two states, area vector and volume rate (k < capacity); the states as
+    /// Primitive<Dim> or as StateVector.
+    template <class State> void set(std::size_t k, const State& left, const State& right,
+                                    const Vec<Dim>& area_vector, double swept_volume_rate) {
         set_side(0, k, left);
         set_side(1, k, right);
-        for (int d = 0; d < Dim; ++d) area[d][k] = area_vector[d];
+        for (int d = 0; d < Dim; ++d) area[static_cast<std::size_t>(d)][k] = area_vector[d];
         volume_rate[k] = swept_volume_rate;
     }
     void set_side(int side, std::size_t k, const Primitive<Dim>& w) {
@@ -49,6 +53,12 @@ template <int Dim> struct FaceStateBatch {
         rho[s][k] = w.rho;
         for (int d = 0; d < Dim; ++d) u[s][static_cast<std::size_t>(d)][k] = w.u[d];
         p[s][k] = w.p;
+    }
+    void set_side(int side, std::size_t k, const StateVector& v) {
+        const auto s = static_cast<std::size_t>(side);
+        rho[s][k] = v[0];
+        for (int d = 0; d < Dim; ++d) u[s][static_cast<std::size_t>(d)][k] = v[d + 1];
+        p[s][k] = v[Dim + 1];
     }
     Primitive<Dim> state(int side, std::size_t k) const {
         const auto s = static_cast<std::size_t>(side);
