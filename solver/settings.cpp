@@ -8,6 +8,7 @@ SpatialScheme spatial_scheme_of(const SolverSettings& s) {
     scheme.order = s.order;
     scheme.limiter = parse_limiter(s.limiter);
     scheme.venkatakrishnan_k = s.venkatakrishnan_k;
+    scheme.positivity_floor = s.positivity_floor;
     return scheme;
 }
 

@@ -202,6 +202,9 @@ struct SolverSettings {
     std::string limiter =
         "venkatakrishnan";          ///< venkatakrishnan, van_albada, barth_jespersen, minmod, none
     double venkatakrishnan_k = 5.0; ///< Venkatakrishnan's K (> 0)
+    /// Density and pressure reconstructed anywhere in a cell stay at or above this fraction of
+    /// the cell's own, in [0, 1) (0: no floor; solver/reconstruction/limiters.hpp).
+    double positivity_floor = 0.5;
     std::optional<double> cfl; ///< pseudo-time CFL number of the smoother (default per dimension)
     std::vector<double> rk_coefficients{0.0695, 0.1602, 0.2898, 0.5060, 1.0}; ///< stage alphas
     int multigrid_levels = 0;   ///< levels used, the fine one included; 0: all in the mesh

@@ -14,6 +14,8 @@ SolverSettings read_solver(std::optional<TomlTable>& table) {
     s.limiter = t.choice_or("limiter", s.limiter,
                             {"venkatakrishnan", "van_albada", "barth_jespersen", "minmod", "none"});
     s.venkatakrishnan_k = t.number_or("venkatakrishnan_k", s.venkatakrishnan_k, Range::positive());
+    s.positivity_floor =
+        t.number_or("positivity_floor", s.positivity_floor, Range{0.0, 1.0, false, true});
     s.cfl = t.optional_number("cfl", Range{0.0, 100.0, true, false});
     if (t.has("rk_coefficients")) {
         s.rk_coefficients = t.numbers("rk_coefficients", 0, Range{0.0, 1.0, true, false});

@@ -76,6 +76,7 @@ template <int Dim> void LevelResidual<Dim>::update_reconstruction_now() {
     if (m_scheme.limiter == Limiter::none) return;
     LimiterParameters parameters;
     parameters.venkatakrishnan_k = m_scheme.venkatakrishnan_k;
+    parameters.positivity_floor = m_scheme.positivity_floor;
     if (m_scheme.limiter == Limiter::van_albada)
         compute_limiters<Dim>(m_level, r.stencil, m_primitive, r.gradient, Limiter::venkatakrishnan,
                               parameters, r.phi);

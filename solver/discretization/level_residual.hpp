@@ -39,6 +39,7 @@ struct SpatialScheme {
     int order = 2; ///< 1: piecewise constant; 2: limited linear reconstruction
     Limiter limiter = Limiter::venkatakrishnan;
     double venkatakrishnan_k = 5.0;
+    double positivity_floor = 0.5; ///< see LimiterParameters
 };
 
 /// What the boundaries of the domain see.

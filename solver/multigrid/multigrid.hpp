@@ -39,15 +39,16 @@ struct MultigridSettings {
     double correction_damping = 1.0;
 };
 
-/// The default pseudo-time CFL number in `dim` dimensions. On 3D RM-1 at M 1.6 (small cut cells
-/// merged, undamped correction), 150 W-cycles on the quickstart's 0.93M control volumes reach
-/// 5.60 orders with 4 against 5.26 with 3, and the 0.31M mesh converges 6 orders in 109
-/// W-cycles against 130. (Unmerged and damped, 4 stalled at 4.17 orders at 0.31M.) 2D keeps 2: on
+/// The default pseudo-time CFL number in `dim` dimensions. 3D takes 6 (small cut cells merged,
+/// undamped correction, positivity floor 0.5): W-cycles to 6 orders with 4 and 6 on RM-1's 0.31M
+/// cells at M 1.6 alpha 3: 109 and 90; M 1.2: 125, 105; M 3 alpha 8: 91, 68; canards at 10 deg:
+/// 97, 80; a sphere at M 0.5 (0.28M cells): 72, 60. The quickstart's 0.93M control volumes
+/// reach 6 orders in 138 W-cycles with 6 (5.60 orders in 150 with 4, 5.26 with 3). 2D keeps 2: on
 /// the NACA 0012 at M 0.8 (5.5k cells) 6 orders take 137 W-cycles with 2, 112 with 3, 93 with 4 and
 /// 67 with 5 (6 diverges), but 4 stalls the M 2 wedge (2.95 orders in 400 cycles) and a finer NACA
 /// mesh (3.88 in 500), and 3 leaves the subsonic cylinder at 5.93 orders where 2 gives 6 (the
 /// tests' caps).
-inline double default_cfl(int dim) { return dim == 3 ? 4.0 : 2.0; }
+inline double default_cfl(int dim) { return dim == 3 ? 6.0 : 2.0; }
 
 template <int Dim> class Multigrid {
   public:

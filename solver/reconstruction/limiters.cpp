@@ -52,9 +52,13 @@ template <int Dim> double cell_size(const FlowLevel<Dim>& level,
 /// in |d2| for a fixed d1 (where it is below 1: for y < 2), so the minimum over the points is
 /// the factor at the largest increment of each sign: two point factors per variable, not one
 /// per point (the points are 6 to 12 per cell in 3D).
-template <int Dim, class Value> PrimitiveVector<Dim>
-cell_factors(std::size_t c, const LeastSquaresStencil<Dim>& stencil, std::span<const Value> values,
-             const PrimitiveGradient<Dim>& gradient, Limiter limiter, double eps) {
+/// Then the positivity floor caps density's and pressure's (LimiterParameters): their largest
+/// fall may take at most (1 - floor) of the cell's value.
+template <int Dim, class Value>
+PrimitiveVector<Dim> cell_factors(std::size_t c, const LeastSquaresStencil<Dim>& stencil,
+                                  std::span<const Value> values,
+                                  const PrimitiveGradient<Dim>& gradient, Limiter limiter,
+                                  double eps, double positivity_floor) {
     const PrimitiveVector<Dim> centre = as_vector<Dim>(values[c]);
     PrimitiveVector<Dim> highest = centre;
     PrimitiveVector<Dim> lowest = centre;
@@ -78,6 +82,10 @@ cell_factors(std::size_t c, const LeastSquaresStencil<Dim>& stencil, std::span<c
         if (fall[k] < 0.0)
             factor[k] = std::min(factor[k], point_limiter(limiter, room_down[k], -fall[k], eps));
     }
+    if (positivity_floor > 0.0)
+        for (const int k : {0, Dim + 1}) // density, pressure
+            if (fall[k] < 0.0)
+                factor[k] = std::min(factor[k], (1.0 - positivity_floor) * centre[k] / -fall[k]);
     return factor;
 }
 
@@ -110,7 +118,8 @@ void for_each_cell_factors(const FlowLevel<Dim>& level, const LeastSquaresStenci
                               const double kh = k * cell_size<Dim>(level, stencil, c);
                               // eps = sqrt((K h)^3)
                               use(c, cell_factors<Dim>(c, stencil, values, gradients[c], limiter,
-                                                       kh * std::sqrt(kh)));
+                                                       kh * std::sqrt(kh),
+                                                       parameters.positivity_floor));
                           }
                       });
 }

@@ -39,6 +39,10 @@
 ///   and every limiter may act; Venkatakrishnan stays near 1 while eps^2 >> d2^2, i.e.
 ///   K^3 h >> |G|^2 (> 0.99 for K = 5, h = 1/16, |G| ~ 0.1; ~0.8-0.9 for |G| ~ 2).
 ///
+/// Positivity floor (LimiterParameters::positivity_floor, f = 0.5 by default): with every
+/// limiter but `none`, the factors of density and pressure are also capped so that their value
+/// at every reconstruction point stays >= f times the cell's.
+///
 /// Edge-based van Albada (van_albada_increment) is also provided for a face loop that limits
 /// per face instead of per cell; see its comment.
 
@@ -65,6 +69,14 @@ struct LimiterParameters {
     /// threshold in the non-dimensional variables (rho, u, p of order 1 in the freestream), so
     /// K trades monotonicity (small K) for accuracy and convergence (large K).
     double venkatakrishnan_k = 5.0;
+    /// The positivity floor f in [0, 1): every limiter but `none` also caps the factors of
+    /// density and pressure so that their reconstructed values at every point stay >= f times
+    /// the cell's (phi <= (1 - f) v_c / |d2| for the most negative increment d2). Eps^2 is
+    /// absolute, so where rho or p is small (a base in near-vacuum expansion, a vortex core)
+    /// Venkatakrishnan barely limits them, and their undershoots drove the density to zero
+    /// behind the RM-1 base at M 3, alpha 8 (divergence at every CFL); f = 0.5 converges it
+    /// and moves RM-1's loads at M 1.6 by under 0.2% (docs/solver.md). 0: no floor.
+    double positivity_floor = 0.5;
 };
 
 /// The point factor of `limiter` (file comment) for `allowed` = |d1| and `extrapolated` = |d2|

@@ -57,6 +57,15 @@ TEST(CaseErrors, MachNotPositive) {
                  "must be > 0");
 }
 
+TEST(CaseErrors, PositivityFloorOutsideZeroToOne) {
+    for (const char* value : {"1.0", "-0.1"}) {
+        const std::string text = edited("[output]", std::string("[solver]\npositivity_floor = ") +
+                                                        value + "\n\n[output]");
+        expect_names(load_error("positivity_floor", text), line_of(text, "positivity_floor"),
+                     "solver.positivity_floor", "must be");
+    }
+}
+
 TEST(CaseErrors, GammaNotAboveOne) {
     const std::string text = edited("mach = 1.6\n", "mach = 1.6\ngamma = 1.0\n");
     expect_names(load_error("gamma", text), line_of(text, "gamma"), "freestream.gamma",

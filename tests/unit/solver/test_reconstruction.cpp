@@ -335,12 +335,16 @@ std::vector<PrimitiveGradient<Dim>> gradients_of(const LeastSquaresStencil<Dim>&
     return g;
 }
 
-template <int Dim> std::vector<PrimitiveVector<Dim>>
-limiters_of(const FlowLevel<Dim>& level, const LeastSquaresStencil<Dim>& stencil,
-            const std::vector<PrimitiveVector<Dim>>& values,
-            const std::vector<PrimitiveGradient<Dim>>& gradients, Limiter limiter, double k = 5.0) {
+/// The factors of `limiter` with K = k and positivity floor `floor` (none by default: most
+/// tests check the limiters themselves, on fields that may be negative).
+template <int Dim>
+std::vector<PrimitiveVector<Dim>> limiters_of(const FlowLevel<Dim>& level,
+                                              const LeastSquaresStencil<Dim>& stencil,
+                                              const std::vector<PrimitiveVector<Dim>>& values,
+                                              const std::vector<PrimitiveGradient<Dim>>& gradients,
+                                              Limiter limiter, double k = 5.0, double floor = 0.0) {
     std::vector<PrimitiveVector<Dim>> phi(values.size());
-    compute_limiters(level, stencil, values, gradients, limiter, LimiterParameters{k}, phi);
+    compute_limiters(level, stencil, values, gradients, limiter, LimiterParameters{k, floor}, phi);
     return phi;
 }
 
@@ -950,6 +954,48 @@ TYPED_TEST(Reconstruction, CellFactorsAreTheMinimumOverThePoints) {
                     << limiter_name(l) << " cell " << c;
             }
         }
+    }
+}
+
+// The positivity floor: with f = 0.5, density and pressure reconstructed at every point of
+// every cell stay >= f times the cell's value, on fields varying 40-fold between neighbours;
+// their factors only fall (the floor never relaxes a limiter), the velocity's do not move,
+// and where the floor-free reconstruction already stays above f v_c nothing changes.
+TYPED_TEST(Reconstruction, PositivityFloorKeepsDensityAndPressureAboveTheFraction) {
+    constexpr int Dim = TypeParam::value;
+    const double floor = 0.5;
+    for (const MeshKind kind : all_meshes) {
+        SCOPED_TRACE(mesh_name(kind));
+        const FlowLevel<Dim> level = make_level<Dim>(kind, 8);
+        const LeastSquaresStencil<Dim> stencil(level);
+        auto values = random_values<Dim>(level.cell_count(), 29);
+        for (auto& v : values) v = v.cwiseProduct(v).cwiseProduct(v).cwiseProduct(v); // 0.06..5
+        const auto g = gradients_of<Dim>(stencil, values);
+        std::size_t floored = 0;
+        for (const Limiter l : cell_limiters) {
+            const auto free = limiters_of<Dim>(level, stencil, values, g, l, 5.0, 0.0);
+            const auto phi = limiters_of<Dim>(level, stencil, values, g, l, 5.0, floor);
+            for (std::size_t c = 0; c < level.cell_count(); ++c) {
+                bool free_is_above = true;
+                for (const int v : {0, Dim + 1}) {
+                    for (const Vec<Dim>& r : stencil.point_offsets(c)) {
+                        const double increment = (g[c] * r)[v];
+                        ASSERT_GE(values[c][v] + phi[c][v] * increment,
+                                  floor * values[c][v] * (1.0 - 1e-12))
+                            << limiter_name(l) << " cell " << c << " variable " << v;
+                        free_is_above = free_is_above && values[c][v] + free[c][v] * increment >=
+                                                             floor * values[c][v];
+                    }
+                    ASSERT_LE(phi[c][v], free[c][v]) << limiter_name(l) << " cell " << c;
+                }
+                for (int v = 1; v <= Dim; ++v) ASSERT_EQ(phi[c][v], free[c][v]);
+                if (free_is_above)
+                    ASSERT_EQ(phi[c], free[c]) << limiter_name(l) << " cell " << c;
+                else
+                    ++floored;
+            }
+        }
+        EXPECT_GT(floored, 0u) << "the fields must make the floor act somewhere";
     }
 }
 

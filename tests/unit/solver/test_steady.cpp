@@ -280,7 +280,9 @@ TEST(SteadySolver, ResumingFromARestartReproducesTheUninterruptedRun) {
 
 TEST(SteadySolver, DivergenceStopsNamingCellAndCycleAfterSavingTheLastGoodState) {
     const test::FpeTrapsOff traps_off; // the run is meant to overflow
-    const Case c = cylinder_case(7, "[solver]\ncfl = 60.0\n");
+    // With the positivity floor this cylinder runs 200 cycles at CFL 60 without overflowing;
+    // without it the run diverges.
+    const Case c = cylinder_case(7, "[solver]\ncfl = 60.0\npositivity_floor = 0.0\n");
     const CartesianMesh<2> mesh = mesh_of<2>(c);
     SteadyOptions options;
     options.output_folder = test::scratch_dir("solver_diverge");
