@@ -29,6 +29,9 @@ namespace cartwheel {
 
 namespace {
 
+/// A density residual this many orders above the first cycle's stops the run as diverged.
+constexpr double divergence_orders = 8.0;
+
 /// L2 norm over cells of R/V, per equation.
 template <int Dim>
 Conserved<Dim> residual_norms(const std::vector<Conserved<Dim>>& r, const FlowLevel<Dim>& level) {
@@ -212,17 +215,24 @@ template <int Dim> SteadyReport solve_steady_on(const Case& c, const CartesianMe
         mg.cycle(0);
         ++cycle;
         const Conserved<Dim> norms = residual_norms<Dim>(mg.residual(0), levels[0]);
-        if (!norms.allFinite()) {
+        // Diverged: a value or the norm is not finite, or the norm grew far above the first
+        // cycle's (RM-1 at M 3 without the positivity floor ran 115 cycles at 1e12 to 1e50).
+        const bool grew = reference_residual > 0.0 &&
+                          norms[0] > reference_residual * std::pow(10.0, divergence_orders);
+        if (!norms.allFinite() || grew) {
             const std::int64_t bad = first_non_finite<Dim>(mg.solution(), mg.residual(0));
             save_restart(last_good, cycle - 1);
             // Every value finite but the norm's sum of squares overflowed: name the cell of
             // the largest density residual instead.
             const std::size_t cell = bad >= 0 ? static_cast<std::size_t>(bad)
                                               : worst_residual_cell<Dim>(mg.residual(0), levels[0]);
+            const double worst = std::abs(mg.residual(0)[cell][0]) / levels[0].volume[cell];
             const std::string what =
                 bad >= 0 ? std::string("non-finite solution")
-                         : fmt::format("residual overflow (|R/V| = {:.3g})",
-                                       std::abs(mg.residual(0)[cell][0]) / levels[0].volume[cell]);
+                : grew   ? fmt::format("residual {:.3g}, {:.1f} orders above the first cycle's "
+                                         "(largest |R/V| {:.3g})",
+                                       norms[0], std::log10(norms[0] / reference_residual), worst)
+                         : fmt::format("residual overflow (|R/V| = {:.3g})", worst);
             const Vec<Dim>& x = levels[0].centroid[cell];
             throw NumericalFailure(
                 fmt::format("cycle {}: {} in cell {} at ({:.6g}){}", cycle, what, cell,

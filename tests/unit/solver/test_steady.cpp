@@ -298,7 +298,8 @@ TEST(SteadySolver, DivergenceStopsNamingCellAndCycleAfterSavingTheLastGoodState)
             // A cell index that exists (not -1, as when only the norm overflowed).
             EXPECT_THAT(std::string(e.what()),
                         testing::ContainsRegex("cycle [0-9]+: (non-finite solution|residual "
-                                               "overflow .*) in cell [0-9]+ at \\("));
+                                               "overflow .*|residual .*, [0-9.]+ orders above "
+                                               "the first cycle's .*) in cell [0-9]+ at \\("));
             EXPECT_TRUE(std::filesystem::exists(options.output_folder / "restart.cwr"));
         }
     });
