@@ -41,6 +41,13 @@ add_test(NAME rm1_grid_study
 set_tests_properties(rm1_grid_study PROPERTIES LABELS "slow;validation" TIMEOUT 7200
                      ENVIRONMENT CARTWHEEL_BUILD_DIR=${PROJECT_BINARY_DIR})
 
+# Robustness of the 3D solver defaults: RM-1 0.31M cells at M 1.6, 1.2 and 3 (alpha 8), canards
+# at 10 deg, a sphere at M 0.5, each 6 orders within 150 W-cycles (about 6 min on 2 cores).
+add_test(NAME rm1_robustness
+         COMMAND ${PROJECT_SOURCE_DIR}/tests/validation/rm1_robustness.sh --check)
+set_tests_properties(rm1_robustness PROPERTIES LABELS "slow;validation" TIMEOUT 3600
+                     ENVIRONMENT CARTWHEEL_BUILD_DIR=${PROJECT_BINARY_DIR})
+
 # Style: clang-format over every tracked C++ file (skipped where clang-format is absent).
 find_program(CLANG_FORMAT_PROGRAM NAMES clang-format clang-format-14)
 if(CLANG_FORMAT_PROGRAM)
