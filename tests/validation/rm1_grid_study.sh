@@ -25,19 +25,7 @@ work=$build/validation/rm1_grid_study
 mkdir -p "$work"
 csv=$build/validation/rm1_grid_study.csv
 
-# The quickstart case with every refinement moved by `shift` levels.
-case_at() { # shift folder
-  local s=$1 dir=$2 f
-  f=$(awk -v s="$s" 'BEGIN { print 2 ^ s }')
-  mkdir -p "$dir"
-  sed -e "s/^max_level = 10 .*/max_level = $((10 + s))/" \
-      -e "s/^max_level = 12.*/max_level = $((12 + s))/" \
-      -e "s/^cell_size = 0.5\$/cell_size = $(awk -v f="$f" 'BEGIN { print 0.5 / f }')/" \
-      -e "s/^cell_size = 0.125\$/cell_size = $(awk -v f="$f" 'BEGIN { print 0.125 / f }')/" \
-      -e 's/^folder = "out"/folder = "."/' \
-      "$top/cases/quickstart/case.toml" > "$dir/case.toml"
-  grep -q "max_level = $((10 + s))" "$dir/case.toml" || { echo "case_at: no body level" >&2; exit 1; }
-}
+. "$top/tests/validation/rm1_cases.sh"
 
 echo "RM-1 grid study: M 1.6, alpha 3, roll 0, canards 0; $cycles W-cycles a mesh"
 printf '%-8s %10s %8s %10s %10s %10s %10s %8s\n' mesh cells orders CA CN Cm Cl seconds
@@ -46,7 +34,7 @@ rows=()
 for entry in "coarse -1" "medium 0" "fine 1"; do
   set -- $entry
   name=$1; shift_levels=$2; dir=$work/$name
-  case_at "$shift_levels" "$dir"
+  rm1_case_at "$shift_levels" "$dir"
   [ "$dir/mesh.cwm" -nt "$build/bin/mesher" ] && [ "$dir/mesh.cwm" -nt "$dir/case.toml" ] ||
     "$build/bin/mesher" -q "$dir/case.toml" -o "$dir/mesh.cwm"
   t0=$(date +%s.%N)
