@@ -41,7 +41,9 @@
 ///
 /// Positivity floor (LimiterParameters::positivity_floor, f = 0.5 by default): with every
 /// limiter but `none`, the factors of density and pressure are also capped so that their value
-/// at every reconstruction point stays >= f times the cell's.
+/// at every reconstruction point stays >= f times the cell's. (The solver's van Albada limits
+/// interior faces edge by edge, without it; its cell factors, and so the floor, act at
+/// domain-box faces and walls only.)
 ///
 /// Edge-based van Albada (van_albada_increment) is also provided for a face loop that limits
 /// per face instead of per cell; see its comment.
