@@ -7,7 +7,7 @@
 # threads,cells). A single-grid cycle is pre_smoothing (2) Runge-Kutta steps of 5 stages plus
 # the residual the cycle is monitored by: 11 residual evaluations. Last, the W-cycle on 2 threads
 # with the 3-stage smoother (rk_coefficients = [0.1918, 0.4929, 1]: 7 evaluations) at CFL 3
-# (it stalls at the 3D default of 4), where it converges RM-1 in as many cycles as the 5 stages
+# (it stalls at 4 in 3D; the 3D default is 6), where it converges RM-1 in as many cycles as the 5 stages
 # at 3 (docs/solver.md).
 #   [CARTWHEEL_BUILD_DIR=DIR] benchmarks/solver_rm1.sh [CYCLES] [REPEAT]
 set -euo pipefail
