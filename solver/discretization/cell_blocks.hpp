@@ -17,6 +17,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <span>
 #include <vector>
 
 namespace cartwheel {
@@ -34,6 +35,14 @@ struct CellBlocks {
     std::vector<std::int32_t> wall_first, wall;         ///< wall pieces of b's cells
 
     std::size_t count() const { return inner_first.empty() ? 0 : inner_first.size() - 1; }
+    /// Block b's entries [first[b], first[b + 1]) of one of the lists above (`items`, with its
+    /// `first`).
+    static std::span<const std::int32_t> entries(std::size_t block,
+                                                 const std::vector<std::int32_t>& first,
+                                                 const std::vector<std::int32_t>& items) {
+        const auto begin = static_cast<std::size_t>(first[block]);
+        return {items.data() + begin, static_cast<std::size_t>(first[block + 1]) - begin};
+    }
     std::size_t begin(std::size_t block) const { return block * cells_per_block; }
     std::size_t end(std::size_t block) const {
         return std::min(cells, (block + 1) * cells_per_block);

@@ -8,7 +8,6 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
-#include <utility>
 
 namespace cartwheel {
 
@@ -242,51 +241,38 @@ void LevelResidual<Dim>::sum_fluxes(std::vector<State>& r) {
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, B.count(), 1), [&](const auto& range) {
         for (std::size_t b = range.begin(); b != range.end(); ++b) {
             for (std::size_t c = B.begin(b); c < B.end(b); ++c) r[c].setZero();
-            auto each = [b](const std::vector<std::int32_t>& first,
-                            const std::vector<std::int32_t>& items, auto&& f) {
-                for (auto e = first[b]; e < first[b + 1]; ++e)
-                    f(static_cast<std::size_t>(items[static_cast<std::size_t>(e)]));
-            };
-            // Block b's entries [first[b], first[b + 1]) of `items`, as a count and an accessor.
-            auto items_of = [b](const std::vector<std::int32_t>& first,
-                                const std::vector<std::int32_t>& items) {
-                const auto begin = static_cast<std::size_t>(first[b]);
-                return std::pair{static_cast<std::size_t>(first[b + 1]) - begin,
-                                 [&items, begin](std::size_t i) {
-                                     return static_cast<std::size_t>(items[begin + i]);
-                                 }};
-            };
-            const auto [inner_count, inner_face] = items_of(B.inner_first, B.inner);
+            const auto inner = CellBlocks::entries(b, B.inner_first, B.inner);
             for_batched_fluxes<Kernel>(
-                inner_count,
+                inner.size(),
                 [&](std::size_t i, FaceStateBatch<Dim>& batch, std::size_t k) {
-                    set_interior_states<Kernel>(inner_face(i), batch, k);
+                    set_interior_states<Kernel>(static_cast<std::size_t>(inner[i]), batch, k);
                 },
                 [&](std::size_t i, const State& flux) {
-                    const std::size_t f = inner_face(i);
+                    const auto f = static_cast<std::size_t>(inner[i]);
                     r[static_cast<std::size_t>(L.face_cells[f][0])] += flux;
                     r[static_cast<std::size_t>(L.face_cells[f][1])] -= flux;
                 });
-            each(B.cut_first, B.cut_side, [&](std::size_t e) {
-                const std::size_t k = e / 2, side = e % 2;
+            for (const std::int32_t e : CellBlocks::entries(b, B.cut_first, B.cut_side)) {
+                const auto k = static_cast<std::size_t>(e) / 2,
+                           side = static_cast<std::size_t>(e) % 2;
                 const auto f = static_cast<std::size_t>(B.cut_face[k]);
                 State& cell = r[static_cast<std::size_t>(L.face_cells[f][side])];
                 if (side == 0)
                     cell += m_cut_flux[k];
                 else
                     cell -= m_cut_flux[k];
-            });
-            each(B.boundary_first, B.boundary, [&](std::size_t k) {
-                r[static_cast<std::size_t>(L.boundary_cell[k])] += boundary_flux(k);
-            });
-            const auto [wall_count, wall] = items_of(B.wall_first, B.wall);
+            }
+            for (const std::int32_t k : CellBlocks::entries(b, B.boundary_first, B.boundary))
+                r[static_cast<std::size_t>(L.boundary_cell[static_cast<std::size_t>(k)])] +=
+                    boundary_flux(static_cast<std::size_t>(k));
+            const auto walls = CellBlocks::entries(b, B.wall_first, B.wall);
             for_batched_fluxes<Kernel>(
-                wall_count,
+                walls.size(),
                 [&](std::size_t i, FaceStateBatch<Dim>& batch, std::size_t k) {
-                    set_wall_states(wall(i), batch, k);
+                    set_wall_states(static_cast<std::size_t>(walls[i]), batch, k);
                 },
                 [&](std::size_t i, const State& flux) {
-                    const std::size_t w = wall(i);
+                    const auto w = static_cast<std::size_t>(walls[i]);
                     m_wall_flux[w] = flux;
                     r[static_cast<std::size_t>(L.wall_cell[w])] += flux;
                 });
@@ -318,24 +304,22 @@ template <int Dim> void LevelResidual<Dim>::spectral_radius(const std::vector<St
                 lambda[static_cast<std::size_t>(c)] +=
                     std::abs(u[i].dot(area)) + sound[i] * area.norm();
             };
-            for (auto e = B.inner_first[b]; e < B.inner_first[b + 1]; ++e) {
-                const auto f = static_cast<std::size_t>(B.inner[static_cast<std::size_t>(e)]);
-                add(L.face_cells[f][0], L.face_area[f]);
-                add(L.face_cells[f][1], L.face_area[f]);
+            for (const std::int32_t f : CellBlocks::entries(b, B.inner_first, B.inner)) {
+                const auto face = static_cast<std::size_t>(f);
+                add(L.face_cells[face][0], L.face_area[face]);
+                add(L.face_cells[face][1], L.face_area[face]);
             }
-            for (auto e = B.cut_first[b]; e < B.cut_first[b + 1]; ++e) {
-                const auto k = static_cast<std::size_t>(B.cut_side[static_cast<std::size_t>(e)]);
-                const auto f = static_cast<std::size_t>(B.cut_face[k / 2]);
-                add(L.face_cells[f][k % 2], L.face_area[f]);
+            for (const std::int32_t e : CellBlocks::entries(b, B.cut_first, B.cut_side)) {
+                const auto f =
+                    static_cast<std::size_t>(B.cut_face[static_cast<std::size_t>(e) / 2]);
+                add(L.face_cells[f][static_cast<std::size_t>(e) % 2], L.face_area[f]);
             }
-            for (auto e = B.boundary_first[b]; e < B.boundary_first[b + 1]; ++e) {
-                const auto k = static_cast<std::size_t>(B.boundary[static_cast<std::size_t>(e)]);
-                add(L.boundary_cell[k], L.boundary_area[k]);
-            }
-            for (auto e = B.wall_first[b]; e < B.wall_first[b + 1]; ++e) {
-                const auto w = static_cast<std::size_t>(B.wall[static_cast<std::size_t>(e)]);
-                add(L.wall_cell[w], L.wall_area[w]);
-            }
+            for (const std::int32_t k : CellBlocks::entries(b, B.boundary_first, B.boundary))
+                add(L.boundary_cell[static_cast<std::size_t>(k)],
+                    L.boundary_area[static_cast<std::size_t>(k)]);
+            for (const std::int32_t w : CellBlocks::entries(b, B.wall_first, B.wall))
+                add(L.wall_cell[static_cast<std::size_t>(w)],
+                    L.wall_area[static_cast<std::size_t>(w)]);
         }
     });
 }

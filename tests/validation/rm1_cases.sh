@@ -1,5 +1,27 @@
 # Sourced by the RM-1 validation scripts: case files derived from cases/quickstart/case.toml.
-# Needs $top (the repository).
+# Needs $top (the repository) and $build (the build folder).
+
+# validation_work NAME: fails unless the mesher and solver are built; sets work (the scratch
+# folder BUILD/validation/NAME, created) and csv (BUILD/validation/NAME.csv).
+validation_work() {
+  local exe
+  for exe in mesher solver; do
+    [ -x "$build/bin/$exe" ] || { echo "build first: $build/bin/$exe is missing" >&2; exit 1; }
+  done
+  work=$build/validation/$1
+  mkdir -p "$work"
+  csv=$build/validation/$1.csv
+}
+
+# write_if_changed FILE: stdin into FILE, unless FILE already holds exactly that (so a case
+# file stays older than the mesh built from it and the mesh is reused).
+write_if_changed() {
+  local tmp
+  tmp=$(mktemp)
+  cat > "$tmp"
+  cmp -s "$tmp" "$1" || cat "$tmp" > "$1"
+  rm -f "$tmp"
+}
 
 # rm1_case_at SHIFT FOLDER: the quickstart case with every refinement (body, canards, bow-shock
 # cone, vortex shell) moved by SHIFT levels (-1: 0.31M cells, 0: 0.97M, 1: 3.86M), written to
@@ -13,6 +35,6 @@ rm1_case_at() {
       -e "s/^cell_size = 0.5\$/cell_size = $(awk -v f="$f" 'BEGIN { print 0.5 / f }')/" \
       -e "s/^cell_size = 0.125\$/cell_size = $(awk -v f="$f" 'BEGIN { print 0.125 / f }')/" \
       -e 's/^folder = "out"/folder = "."/' \
-      "$top/cases/quickstart/case.toml" > "$dir/case.toml"
+      "$top/cases/quickstart/case.toml" | write_if_changed "$dir/case.toml"
   grep -q "max_level = $((10 + s))" "$dir/case.toml" || { echo "rm1_case_at: no body level" >&2; exit 1; }
 }

@@ -18,14 +18,9 @@ build=${CARTWHEEL_BUILD_DIR:-$top/build}
 check=0
 if [ "${1:-}" = "--check" ]; then check=1; shift; fi
 cycles=${1:-200}
-for exe in mesher solver; do
-  [ -x "$build/bin/$exe" ] || { echo "build first: $build/bin/$exe is missing" >&2; exit 1; }
-done
-work=$build/validation/rm1_grid_study
-mkdir -p "$work"
-csv=$build/validation/rm1_grid_study.csv
 
 . "$top/tests/validation/rm1_cases.sh"
+validation_work rm1_grid_study
 
 echo "RM-1 grid study: M 1.6, alpha 3, roll 0, canards 0; $cycles W-cycles a mesh"
 printf '%-8s %10s %8s %10s %10s %10s %10s %8s\n' mesh cells orders CA CN Cm Cl seconds

@@ -20,12 +20,8 @@ cycles=150
 if [[ "${1:-}" =~ ^[0-9]+$ ]]; then cycles=$1; shift; fi
 probes=("$@")
 [ ${#probes[@]} -gt 0 ] || probes=(shell shell_fwd cone canards tails body)
-for exe in mesher solver; do
-  [ -x "$build/bin/$exe" ] || { echo "build first: $build/bin/$exe is missing" >&2; exit 1; }
-done
-work=$build/validation/rm1_refinement_probes
-mkdir -p "$work"
-csv=$build/validation/rm1_refinement_probes.csv
+. "$top/tests/validation/rm1_cases.sh"
+validation_work rm1_refinement_probes
 quickstart=$top/cases/quickstart/case.toml
 
 # The quickstart case with probe $1's change, in folder $2 (VTK off: only loads count).

@@ -13,19 +13,14 @@ build=${CARTWHEEL_BUILD_DIR:-$top/build}
 check=0
 if [ "${1:-}" = "--check" ]; then check=1; shift; fi
 cycles=${1:-150}
-for exe in mesher solver; do
-  [ -x "$build/bin/$exe" ] || { echo "build first: $build/bin/$exe is missing" >&2; exit 1; }
-done
-work=$build/validation/rm1_robustness
-mkdir -p "$work"
-csv=$build/validation/rm1_robustness.csv
 . "$top/tests/validation/rm1_cases.sh"
+validation_work rm1_robustness
 
 # The cases: name and a sed script applied to the coarse RM-1 case (sphere: its own file).
 rm1_case_at -1 "$work/base"
 sed_case() { # name sed-script
   mkdir -p "$work/$1"
-  sed -e "$2" "$work/base/case.toml" > "$work/$1/case.toml"
+  sed -e "$2" "$work/base/case.toml" | write_if_changed "$work/$1/case.toml"
 }
 sed_case m16_a3 ''
 sed_case m12_a3 's/^mach = 1.6$/mach = 1.2/'
@@ -34,7 +29,7 @@ sed_case canards10 's/^shape = "missile" .*/shape = "missile"\ncanards = { defle
 grep -q "mach = 3.0" "$work/m30_a8/case.toml" && grep -q "alpha_deg = 8.0" "$work/m30_a8/case.toml" &&
   grep -q "deflection = 10.0" "$work/canards10/case.toml" || { echo "case edits failed" >&2; exit 1; }
 mkdir -p "$work/sphere_m05"
-cat > "$work/sphere_m05/case.toml" <<'TOML'
+write_if_changed "$work/sphere_m05/case.toml" <<'TOML'
 [case]
 name = "sphere-m05"
 dimension = 3
@@ -70,12 +65,12 @@ echo "case,cells,cycles,orders,converged,CA,CN,Cm,seconds" > "$csv.tmp"
 bad=0
 for name in m16_a3 m12_a3 m30_a8 canards10 sphere_m05; do
   dir=$work/$name
-  mesh=$dir/mesh.cwm
-  # The three coarse RM-1 cases share one mesh (the freestream does not change it).
-  case $name in m16_a3 | m12_a3 | m30_a8) mesh=$work/base/mesh.cwm ;; esac
-  mesh_case=$dir/case.toml; [ "$mesh" = "$work/base/mesh.cwm" ] && mesh_case=$work/base/case.toml
-  [ "$mesh" -nt "$build/bin/mesher" ] && [ "$mesh" -nt "$mesh_case" ] ||
-    "$build/bin/mesher" -q "$mesh_case" -o "$mesh"
+  # The three coarse RM-1 cases share the base case's mesh (the freestream does not change it).
+  geometry=$dir
+  case $name in m16_a3 | m12_a3 | m30_a8) geometry=$work/base ;; esac
+  mesh=$geometry/mesh.cwm
+  [ "$mesh" -nt "$build/bin/mesher" ] && [ "$mesh" -nt "$geometry/case.toml" ] ||
+    "$build/bin/mesher" -q "$geometry/case.toml" -o "$mesh"
   t0=$(date +%s.%N)
   status=0
   "$build/bin/solver" "$dir/case.toml" --mesh "$mesh" --cycles "$cycles" -o "$dir" \
