@@ -6,12 +6,14 @@
 # changes from the medium mesh, then C_m per component (body, canards, tails), where a small
 # difference of large moments hides which part of the airframe moved. Probes:
 #   shell      the canard-vortex shell, 1/8 -> 1/16 D
+#   shell32    the shell two levels finer, 1/8 -> 1/32 D (about 5.5M control volumes, 5 GB:
+#              with `shell`, whether C_m converges with the vortex path's cell size)
 #   shell_fwd  the shell one level finer only ahead of the tails (x 2.5 to 17.5)
 #   cone       the bow-shock cone, 1/2 -> 1/4 D
 #   canards    the canards, level 12 -> 13 (1/128 -> 1/256 D)
 #   tails      the tails, at the canards' level 12 (1/128 D) instead of the body's 10
 #   body       the body, level 10 -> 11
-# (default: all, about an hour on 2 cores). Writes BUILD/validation/rm1_refinement_probes.csv.
+# (default: all but shell32, about an hour on 2 cores). Writes BUILD/validation/rm1_refinement_probes.csv.
 #   [CARTWHEEL_BUILD_DIR=DIR] tests/validation/rm1_refinement_probes.sh [CYCLES] [PROBE...]
 set -euo pipefail
 top=$(cd "$(dirname "$0")/../.." && pwd)
@@ -32,11 +34,12 @@ case_of() {
   case $probe in
     medium) ;;
     shell) edit=(-e 's/^cell_size = 0.125$/cell_size = 0.0625/') ;;
+    shell32) edit=(-e 's/^cell_size = 0.125$/cell_size = 0.03125/') ;;
     cone) edit=(-e 's/^cell_size = 0.5$/cell_size = 0.25/') ;;
     canards) edit=(-e 's/^max_level = 12 .*/max_level = 13/' -e 's/^max_level = 12$/max_level = 13/') ;;
     body) edit=(-e 's/^max_level = 10 .*/max_level = 11/') ;;
     tails | shell_fwd) ;;
-    *) echo "unknown probe '$probe' (valid: shell shell_fwd cone canards tails body)" >&2; exit 1 ;;
+    *) echo "unknown probe '$probe' (valid: shell shell32 shell_fwd cone canards tails body)" >&2; exit 1 ;;
   esac
   sed "${edit[@]}" -e 's/^folder = "out"/folder = "."\nvtk_volume = false\nvtk_surface = false/' \
     "$quickstart" > "$dir/case.toml"
