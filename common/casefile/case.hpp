@@ -185,6 +185,8 @@ struct TimeSettings {
     // steady
     int cycles = 2000;          ///< multigrid cycle cap
     double residual_drop = 6.0; ///< stop when the residual fell this many orders of magnitude
+    /// Stop as diverged when the density residual is this many orders above the first cycle's.
+    double divergence_orders = 8.0;
     // unsteady
     Scheme scheme = Scheme::bdf2;
     double dt_nd = 0.0;               ///< physical time step, units of reference.length / V_inf

@@ -30,7 +30,7 @@ std::string_view one_of(TomlTable& t, std::initializer_list<std::string_view> ke
 
 void read_unsteady(TomlTable& t, TimeSettings& s, const MotionSettings& motion,
                    const std::optional<TimeScale>& scale, const std::string& scale_hint) {
-    reject(t, {"cycles", "residual_drop"}, "steady");
+    reject(t, {"cycles", "residual_drop", "divergence_orders"}, "steady");
     s.scheme = t.choice_or("scheme", "bdf2", {"bdf1", "bdf2"}) == "bdf1"
                    ? TimeSettings::Scheme::bdf1
                    : TimeSettings::Scheme::bdf2;
@@ -93,6 +93,7 @@ TimeSettings read_time(std::optional<TomlTable>& table, const MotionSettings& mo
                "unsteady");
         s.cycles = static_cast<int>(t.integer_or("cycles", 2000, Range::between(1, 1e7)));
         s.residual_drop = t.number_or("residual_drop", 6.0, Range{0.0, 16.0, true, false});
+        s.divergence_orders = t.number_or("divergence_orders", 8.0, Range{0.0, 300.0, true, false});
     } else {
         s.mode = TimeSettings::Mode::unsteady;
         read_unsteady(t, s, motion, scale, scale_hint);

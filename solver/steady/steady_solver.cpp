@@ -29,9 +29,6 @@ namespace cartwheel {
 
 namespace {
 
-/// A density residual this many orders above the first cycle's stops the run as diverged.
-constexpr double divergence_orders = 8.0;
-
 /// L2 norm over cells of R/V, per equation.
 template <int Dim>
 Conserved<Dim> residual_norms(const std::vector<Conserved<Dim>>& r, const FlowLevel<Dim>& level) {
@@ -216,9 +213,10 @@ template <int Dim> SteadyReport solve_steady_on(const Case& c, const CartesianMe
         ++cycle;
         const Conserved<Dim> norms = residual_norms<Dim>(mg.residual(0), levels[0]);
         // Diverged: a value or the norm is not finite, or the norm grew far above the first
-        // cycle's (RM-1 at M 3 without the positivity floor ran 115 cycles at 1e12 to 1e50).
+        // cycle's ([time] divergence_orders; RM-1 at M 3 without the positivity floor ran 115
+        // cycles at 1e12 to 1e50).
         const bool grew = reference_residual > 0.0 &&
-                          norms[0] > reference_residual * std::pow(10.0, divergence_orders);
+                          norms[0] > reference_residual * std::pow(10.0, c.time.divergence_orders);
         if (!norms.allFinite() || grew) {
             const std::int64_t bad = first_non_finite<Dim>(mg.solution(), mg.residual(0));
             save_restart(last_good, cycle - 1);

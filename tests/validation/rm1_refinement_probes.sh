@@ -41,16 +41,17 @@ case_of() {
     tails | shell_fwd) ;;
     *) echo "unknown probe '$probe' (valid: shell shell32 shell_fwd cone canards tails body)" >&2; exit 1 ;;
   esac
-  sed "${edit[@]}" -e 's/^folder = "out"/folder = "."\nvtk_volume = false\nvtk_surface = false/' \
-    "$quickstart" > "$dir/case.toml"
-  if [ "$probe" = tails ]; then
-    for k in 1 2 3 4; do printf '\n[geometry.component.tail_%d]\nmax_level = 12\n' "$k"; done \
-      >> "$dir/case.toml"
-  fi
-  if [ "$probe" = shell_fwd ]; then
-    printf '\n[[refine]]\nkind = "shell"\nstart = [2.5, 0.0, 0.0]\nend = [17.5, 0.0, 0.0]\ninner_radius = 0.5\nouter_radius = 1.6\ncell_size = 0.0625\n' \
-      >> "$dir/case.toml"
-  fi
+  # Written only when its text changes, so the mesh built from it is reused.
+  {
+    sed "${edit[@]}" -e 's/^folder = "out"/folder = "."\nvtk_volume = false\nvtk_surface = false/' \
+      "$quickstart"
+    if [ "$probe" = tails ]; then
+      for k in 1 2 3 4; do printf '\n[geometry.component.tail_%d]\nmax_level = 12\n' "$k"; done
+    fi
+    if [ "$probe" = shell_fwd ]; then
+      printf '\n[[refine]]\nkind = "shell"\nstart = [2.5, 0.0, 0.0]\nend = [17.5, 0.0, 0.0]\ninner_radius = 0.5\nouter_radius = 1.6\ncell_size = 0.0625\n'
+    fi
+  } | write_if_changed "$dir/case.toml"
   if [ "$probe" != medium ] && cmp -s "$dir/case.toml" "$work/medium/case.toml"; then
     echo "case_of: probe '$probe' changed nothing in $quickstart" >&2; exit 1
   fi

@@ -3,6 +3,7 @@
 #include "common/casefile/case.hpp"
 #include "common/core/error.hpp"
 #include "tests/support/input_error.hpp"
+#include "tests/support/test_paths.hpp"
 #include "tests/unit/casefile/case_text.hpp"
 
 #include <gtest/gtest.h>
@@ -13,6 +14,7 @@ namespace {
 using test::edited;
 using test::line_of;
 using test::read_text;
+using test::test_data_dir;
 
 /// Loads `text` (test::write_case) and returns the error message; fails the test if it loads.
 std::string load_error(const std::string& test, const std::string& text) {
@@ -64,6 +66,23 @@ TEST(CaseErrors, PositivityFloorOutsideZeroToOne) {
         expect_names(load_error("positivity_floor", text), line_of(text, "positivity_floor"),
                      "solver.positivity_floor", "must be");
     }
+}
+
+TEST(CaseErrors, DivergenceOrdersOutsideZeroTo300OrUnsteady) {
+    std::string steady = read_text(test_data_dir() / "solver" / "naca0012_m08.toml");
+    const std::string time = "[time]\n";
+    const std::size_t at = steady.find(time);
+    ASSERT_NE(at, std::string::npos);
+    for (const char* value : {"0.0", "301"}) {
+        std::string text = steady;
+        text.insert(at + time.size(), std::string("divergence_orders = ") + value + "\n");
+        expect_names(load_error("divergence_orders", text), line_of(text, "divergence_orders"),
+                     "time.divergence_orders", "must be");
+    }
+    const std::string unsteady = edited(time, time + "divergence_orders = 8\n");
+    expect_names(load_error("divergence_orders_unsteady", unsteady),
+                 line_of(unsteady, "divergence_orders"), "time.divergence_orders",
+                 "only with mode = \"steady\"");
 }
 
 TEST(CaseErrors, GammaNotAboveOne) {

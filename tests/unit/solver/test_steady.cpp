@@ -278,15 +278,18 @@ TEST(SteadySolver, ResumingFromARestartReproducesTheUninterruptedRun) {
     EXPECT_THROW(solve_steady<2>(c, mesh, wrong, nullptr), InputError);
 }
 
-TEST(SteadySolver, DivergenceStopsNamingCellAndCycleAfterSavingTheLastGoodState) {
+/// The message of the NumericalFailure that stops the CFL-60 cylinder (no positivity floor:
+/// with it, this cylinder runs 200 cycles without overflowing) with [time] divergence_orders
+/// `orders`; fails the test if the run does not stop or leaves no restart.
+std::string divergence_message(const std::string& name, double orders) {
     const test::FpeTrapsOff traps_off; // the run is meant to overflow
-    // With the positivity floor this cylinder runs 200 cycles at CFL 60 without overflowing;
-    // without it the run diverges.
-    const Case c = cylinder_case(7, "[solver]\ncfl = 60.0\npositivity_floor = 0.0\n");
+    Case c = cylinder_case(7, "[solver]\ncfl = 60.0\npositivity_floor = 0.0\n");
+    c.time.divergence_orders = orders;
     const CartesianMesh<2> mesh = mesh_of<2>(c);
     SteadyOptions options;
-    options.output_folder = test::scratch_dir("solver_diverge");
+    options.output_folder = test::scratch_dir(name);
     options.max_cycles = 200;
+    std::string message;
     // On the calling thread only: the traps are per thread, and TBB's workers may have been
     // started (with traps on) by an earlier test.
     tbb::task_arena one_thread(1);
@@ -295,14 +298,22 @@ TEST(SteadySolver, DivergenceStopsNamingCellAndCycleAfterSavingTheLastGoodState)
             solve_steady<2>(c, mesh, options, nullptr);
             ADD_FAILURE() << "a CFL of 60 must diverge";
         } catch (const NumericalFailure& e) {
-            // A cell index that exists (not -1, as when only the norm overflowed).
-            EXPECT_THAT(std::string(e.what()),
-                        testing::ContainsRegex("cycle [0-9]+: (non-finite solution|residual "
-                                               "overflow .*|residual .*, [0-9.]+ orders above "
-                                               "the first cycle's .*) in cell [0-9]+ at \\("));
+            message = e.what();
             EXPECT_TRUE(std::filesystem::exists(options.output_folder / "restart.cwr"));
         }
     });
+    return message;
+}
+
+TEST(SteadySolver, DivergenceStopsNamingCellAndCycleAfterSavingTheLastGoodState) {
+    // By default a residual 8 orders above the first cycle's stops it, in a cell that exists.
+    EXPECT_THAT(divergence_message("solver_diverge", Case{}.time.divergence_orders),
+                testing::ContainsRegex("cycle [0-9]+: residual .*, [0-9.]+ orders above the "
+                                       "first cycle's .* in cell [0-9]+ at \\("));
+    // Allowed 300 orders, the run goes on until a value or the norm is no longer finite.
+    EXPECT_THAT(divergence_message("solver_diverge_300", 300.0),
+                testing::ContainsRegex("cycle [0-9]+: (non-finite solution|residual overflow "
+                                       "\\(.*\\)) in cell [0-9]+ at \\("));
 }
 
 } // namespace
