@@ -1,8 +1,10 @@
 // Verification of the 3D steady solver: the supersonic cone at zero incidence (Taylor-Maccoll,
 // ../shared/reference/verification.md: M 2, 15 deg half-angle: surface Cp 0.2022, shock angle
 // 33.92 deg).
+#include "solver/discretization/level_residual.hpp"
 #include "solver/mesh/flow_levels.hpp"
 #include "solver/mesh/small_cell_merging.hpp"
+#include "solver/output/vtk_solution.hpp"
 #include "solver/steady/steady_solver.hpp"
 #include "tests/support/validation_table.hpp"
 #include "tests/unit/solver/solver_case.hpp"
@@ -68,8 +70,10 @@ residual_drop = 5.0
     const double p_inf = 1.0 / 1.4, q_inf = 0.5 * 2.0 * 2.0;
     const double tip_to_shoulder = 0.5 / std::tan(15.0 * degrees);
 
-    // Surface Cp: cells cut by the conical surface between 30% and 80% of its length, weighted
-    // with their wall areas.
+    // Cp of the cells cut by the conical surface between 30% and 80% of its length, weighted
+    // with their wall areas: first their cell-average pressure (about 1% below the surface
+    // value: the pressure rises toward the cone behind a conical shock, and a cut cell's
+    // centroid lies off the wall).
     double cp_sum = 0.0, a_sum = 0.0;
     for (std::size_t w = 0; w < L.wall_count(); ++w) {
         const Vec3& x = L.wall_centroid[w];
@@ -79,7 +83,26 @@ residual_drop = 5.0
         cp_sum += (p - p_inf) / q_inf * L.wall_area[w].norm();
         a_sum += L.wall_area[w].norm();
     }
-    const double cp = cp_sum / a_sum;
+    const double cp_cells = cp_sum / a_sum;
+    // Then the surface Cp proper, the one asserted: from the wall pressures (those of the
+    // surface .vtp and of the loads: each cut cell's pressure force on its wall pieces over
+    // their area, from the state reconstructed at the wall).
+    Primitive<3> free;
+    free.rho = 1.0;
+    free.u = Vec3(2.0, 0.0, 0.0);
+    free.p = p_inf;
+    LevelResidual<3> fine(L, gas, SpatialScheme{}, BoundaryData<3>{free, {}});
+    std::vector<Conserved<3>> r;
+    fine.residual(q, r, true);
+    const std::vector<double> p_wall = wall_pressures(fine, q);
+    double wall_cp_sum = 0.0;
+    for (std::size_t w = 0; w < L.wall_count(); ++w) {
+        const Vec3& x = L.wall_centroid[w];
+        if (x.x() < 0.3 * tip_to_shoulder || x.x() > 0.8 * tip_to_shoulder) continue;
+        wall_cp_sum += (p_wall[static_cast<std::size_t>(L.wall_cell[w])] - p_inf) / q_inf *
+                       L.wall_area[w].norm();
+    }
+    const double cp = wall_cp_sum / a_sum;
 
     // Shock angle: at three stations along the cone, the pressure averaged over azimuth in
     // radial bins of a level-4 cell; the shock is where it rises most steeply between
@@ -128,6 +151,7 @@ residual_drop = 5.0
     EXPECT_TRUE(table.record("cone 15 deg M2", "surface Cp", 0.2022, cp, 0.01 * 0.2022)) << cp;
     EXPECT_TRUE(table.record("cone 15 deg M2", "shock angle deg", 33.92, shock_angle, 0.5))
         << shock_angle;
+    table.record("cone 15 deg M2", "cut-cell average Cp", 0.2022, cp_cells, 1e30);
     table.record("cone 15 deg M2", "cells", 0.0, static_cast<double>(L.cell_count()), 1e30);
 }
 
