@@ -26,10 +26,12 @@ done
 work=$build/benchmarks/ab_solver
 mkdir -p "$work"
 
-{ cat "$top/tests/data/solver/naca0012_m08.toml"; printf '[output]\nvtk_volume = false\nvtk_surface = false\n'; } \
-  > "$work/naca.toml"
+# The case files are rewritten only when their text changes, so the meshes are reused.
+. "$top/tests/validation/rm1_cases.sh" # write_if_changed
+{ cat "$top/tests/data/solver/naca0012_m08.toml"; printf '[output]\nvtk_volume = false\nvtk_surface = false\n'; } |
+  write_if_changed "$work/naca.toml"
 sed -e 's/^folder = "out"/folder = "."\nvtk_volume = false\nvtk_surface = false/' \
-  "$top/cases/quickstart/case.toml" > "$work/rm1.toml"
+  "$top/cases/quickstart/case.toml" | write_if_changed "$work/rm1.toml"
 for c in naca rm1; do
   [ "$work/$c.cwm" -nt "$mesher" ] && [ "$work/$c.cwm" -nt "$work/$c.toml" ] ||
     { echo "meshing $c ..."; "$mesher" -q "$work/$c.toml" -o "$work/$c.cwm"; }

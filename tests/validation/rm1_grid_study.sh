@@ -10,7 +10,8 @@
 # less there than from the coarse to the medium mesh. C_N and C_m are reported, not asserted:
 # they do not converge yet at these sizes: the canard-vortex shell's cell size is what moves
 # them (refined alone on the medium mesh it moves C_m by a third, the cone by 4%, the tails,
-# body or canards by 2% or less; tests/validation/rm1_refinement_probes.sh, docs/solver.md).
+# body or canards by 2% or less; tests/validation/rm1_refinement_probes.sh, docs/solver.md;
+# with the shell alone at 1/8, 1/16 and 1/32 D both converge at second order, C_N to 0.6%).
 #   [CARTWHEEL_BUILD_DIR=DIR] tests/validation/rm1_grid_study.sh [--check] [CYCLES]
 set -euo pipefail
 top=$(cd "$(dirname "$0")/../.." && pwd)
