@@ -6,8 +6,8 @@
 # changes from the medium mesh, then C_m per component (body, canards, tails), where a small
 # difference of large moments hides which part of the airframe moved. Probes:
 #   shell      the canard-vortex shell, 1/8 -> 1/16 D
-#   shell32    the shell two levels finer, 1/8 -> 1/32 D (about 5.5M control volumes, 5 GB:
-#              with `shell`, whether C_m converges with the vortex path's cell size)
+#   shell32    the shell two levels finer, 1/8 -> 1/32 D (6.1M control volumes, 4.6 GB, about
+#              40 min on 2 cores: with `shell`, whether C_m converges with the shell's size)
 #   shell_fwd  the shell one level finer only ahead of the tails (x 2.5 to 17.5)
 #   cone       the bow-shock cone, 1/2 -> 1/4 D
 #   canards    the canards, level 12 -> 13 (1/128 -> 1/256 D)
