@@ -70,23 +70,12 @@ residual_drop = 5.0
     const double p_inf = 1.0 / 1.4, q_inf = 0.5 * 2.0 * 2.0;
     const double tip_to_shoulder = 0.5 / std::tan(15.0 * degrees);
 
-    // Cp of the cells cut by the conical surface between 30% and 80% of its length, weighted
-    // with their wall areas: first their cell-average pressure (about 1% below the surface
-    // value: the pressure rises toward the cone behind a conical shock, and a cut cell's
-    // centroid lies off the wall).
-    double cp_sum = 0.0, a_sum = 0.0;
-    for (std::size_t w = 0; w < L.wall_count(); ++w) {
-        const Vec3& x = L.wall_centroid[w];
-        if (x.x() < 0.3 * tip_to_shoulder || x.x() > 0.8 * tip_to_shoulder) continue;
-        const auto cell = static_cast<std::size_t>(L.wall_cell[w]);
-        const double p = gas.primitive<3>(q[cell]).p;
-        cp_sum += (p - p_inf) / q_inf * L.wall_area[w].norm();
-        a_sum += L.wall_area[w].norm();
-    }
-    const double cp_cells = cp_sum / a_sum;
-    // Then the surface Cp proper, the one asserted: from the wall pressures (those of the
-    // surface .vtp and of the loads: each cut cell's pressure force on its wall pieces over
-    // their area, from the state reconstructed at the wall).
+    // Surface Cp of the cells cut by the conical surface between 30% and 80% of its length,
+    // weighted with their wall areas, from their wall pressures (those of the surface .vtp and
+    // of the loads: each cut cell's pressure force on its wall pieces over their area, from the
+    // state reconstructed at the wall). Recorded beside it: the same from their cell-average
+    // pressure, about 1% low (the pressure rises toward the cone behind a conical shock, and a
+    // cut cell's centroid lies off the wall).
     Primitive<3> free;
     free.rho = 1.0;
     free.u = Vec3(2.0, 0.0, 0.0);
@@ -95,14 +84,17 @@ residual_drop = 5.0
     std::vector<Conserved<3>> r;
     fine.residual(q, r, true);
     const std::vector<double> p_wall = wall_pressures(fine, q);
-    double wall_cp_sum = 0.0;
+    double wall_cp_sum = 0.0, cell_cp_sum = 0.0, a_sum = 0.0;
     for (std::size_t w = 0; w < L.wall_count(); ++w) {
         const Vec3& x = L.wall_centroid[w];
         if (x.x() < 0.3 * tip_to_shoulder || x.x() > 0.8 * tip_to_shoulder) continue;
-        wall_cp_sum += (p_wall[static_cast<std::size_t>(L.wall_cell[w])] - p_inf) / q_inf *
-                       L.wall_area[w].norm();
+        const auto cell = static_cast<std::size_t>(L.wall_cell[w]);
+        const double a = L.wall_area[w].norm();
+        wall_cp_sum += (p_wall[cell] - p_inf) / q_inf * a;
+        cell_cp_sum += (gas.primitive<3>(q[cell]).p - p_inf) / q_inf * a;
+        a_sum += a;
     }
-    const double cp = wall_cp_sum / a_sum;
+    const double cp = wall_cp_sum / a_sum, cp_cells = cell_cp_sum / a_sum;
 
     // Shock angle: at three stations along the cone, the pressure averaged over azimuth in
     // radial bins of a level-4 cell; the shock is where it rises most steeply between
