@@ -3,18 +3,22 @@
 #   flux/             numerical fluxes (van Leer ALE splitting, HLLC)
 #   boundary/         ghost states: slip walls, far field, symmetry planes
 #   mesh/             the solver's view of a mesh level, built from the mesher's output
+#   motion/           how the faces move: swept volume rates of rigid rotations (ALE)
 #   reconstruction/   least-squares gradients and limiters
 #   discretization/   the residual (flux balance) of a level
 #   multigrid/        Runge-Kutta smoother, FAS cycles
 #   loads/            forces and moments on the walls
 #   output/           forces.csv, history, VTK, restart files
 #   adaptation/       refinement sensor and the marks it writes for the mesher
+#   session/          what a solve on one mesh sets up: flow levels, multigrid, loads
+#   steady/           the steady driver
 cartwheel_stage(NAME solver
   SOURCES
     solver_inputs.cpp
     adaptation/refine_sensor.cpp
     mesh/flow_levels.cpp
     mesh/small_cell_merging.cpp
+    motion/face_motion.cpp
     reconstruction/least_squares.cpp
     reconstruction/limiters.cpp
     flux/van_leer_batch.cpp
@@ -26,6 +30,7 @@ cartwheel_stage(NAME solver
     output/restart.cpp
     output/vtk_series.cpp
     output/vtk_solution.cpp
+    session/flow_session.cpp
     settings.cpp
     steady/steady_solver.cpp)
 # std::sqrt without the errno check GCC otherwise emits around every sqrtsd (a compare and a

@@ -45,6 +45,14 @@ LevelResidual<Dim>::LevelResidual(const FlowLevel<Dim>& level, const Gas& gas,
 
 template <int Dim> LevelResidual<Dim>::~LevelResidual() = default;
 
+template <int Dim> void LevelResidual<Dim>::set_face_motion(FaceMotion<Dim> motion) {
+    if (motion.moving() && (motion.face.size() != m_level.face_count() ||
+                            motion.boundary.size() != m_level.boundary_count() ||
+                            motion.wall.size() != m_level.wall_count()))
+        throw std::invalid_argument("LevelResidual::set_face_motion: not this level's pieces");
+    m_motion = std::move(motion);
+}
+
 template <int Dim>
 PrimitiveVector<Dim> LevelResidual<Dim>::face_value(std::size_t cell, const Vec<Dim>& at) const {
     if (!m_reconstruction) return m_primitive[cell];
@@ -140,7 +148,7 @@ void LevelResidual<Dim>::set_interior_states(std::size_t f, FaceStateBatch<Dim>&
         right = positive(neighbour, m_primitive[neighbour] +
                                         gradient[neighbour] * (x - L.centroid[neighbour]));
     }
-    batch.set(k, left, right, L.face_area[f], 0.0);
+    batch.set(k, left, right, L.face_area[f], m_motion.face.empty() ? 0.0 : m_motion.face[f]);
 }
 
 template <int Dim> void LevelResidual<Dim>::set_wall_states(std::size_t w,
@@ -152,9 +160,18 @@ template <int Dim> void LevelResidual<Dim>::set_wall_states(std::size_t w,
     const Primitive<Dim> inside =
         cell_face_state(static_cast<std::size_t>(L.wall_cell[w]), L.wall_centroid, w);
     // A wall piece of zero area carries nothing: its own state on both sides gives zero flux.
+    if (m_motion.wall.empty()) {
+        const Primitive<Dim> ghost =
+            a > 0.0 ? wall_ghost_state<Dim>(inside, area / a, Vec<Dim>::Zero()) : inside;
+        batch.set(k, inside, ghost, area, 0.0);
+        return;
+    }
+    // A moving wall: only its normal speed s enters the mirror image, as the velocity s n.
+    const double rate = m_motion.wall[w];
     const Primitive<Dim> ghost =
-        a > 0.0 ? wall_ghost_state<Dim>(inside, area / a, Vec<Dim>::Zero()) : inside;
-    batch.set(k, inside, ghost, area, 0.0);
+        a > 0.0 ? wall_ghost_state<Dim>(inside, area / a, Vec<Dim>((rate / (a * a)) * area))
+                : inside;
+    batch.set(k, inside, ghost, area, a > 0.0 ? rate : 0.0);
 }
 
 template <int Dim> template <class Kernel>
@@ -187,23 +204,28 @@ LevelResidual<Dim>::for_batched_fluxes(std::size_t count, SetStates set_states, 
 
 template <int Dim> template <class GhostOf> typename LevelResidual<Dim>::State
 LevelResidual<Dim>::ghost_flux(std::size_t cell, const std::vector<Vec<Dim>>& centroids,
-                               std::size_t k, const Vec<Dim>& area, GhostOf ghost_of) const {
+                               std::size_t k, const Vec<Dim>& area, double volume_rate,
+                               GhostOf ghost_of) const {
     const double a = area.norm();
     if (!(a > 0.0)) return State::Zero(); // a wall piece of zero area carries nothing
     const Vec<Dim> n = area / a;
+    const double speed = volume_rate == 0.0 ? 0.0 : volume_rate / a;
     const Primitive<Dim> inside = cell_face_state(cell, centroids, k);
-    return a * numerical_flux<Dim>(m_scheme.flux, m_gas, inside, ghost_of(inside, n), n, 0.0);
+    return a *
+           numerical_flux<Dim>(m_scheme.flux, m_gas, inside, ghost_of(inside, n, speed), n, speed);
 }
 
 template <int Dim>
 typename LevelResidual<Dim>::State LevelResidual<Dim>::boundary_flux(std::size_t b) const {
     const FlowLevel<Dim>& L = m_level;
     const bool symmetry = m_boundary.symmetry[L.boundary_side[b]];
+    // A symmetry plane of a moving domain moves with it, like a wall.
     return ghost_flux(static_cast<std::size_t>(L.boundary_cell[b]), L.boundary_centroid, b,
-                      L.boundary_area[b], [&](const Primitive<Dim>& inside, const Vec<Dim>& n) {
-                          return symmetry ? wall_ghost_state<Dim>(inside, n, Vec<Dim>::Zero())
-                                          : farfield_ghost_state<Dim>(m_gas, inside,
-                                                                      m_boundary.freestream, n);
+                      L.boundary_area[b], m_motion.boundary.empty() ? 0.0 : m_motion.boundary[b],
+                      [&](const Primitive<Dim>& inside, const Vec<Dim>& n, double speed) {
+                          return symmetry ? wall_ghost_state<Dim>(inside, n, Vec<Dim>(speed * n))
+                                          : farfield_ghost_state<Dim>(
+                                                m_gas, inside, m_boundary.freestream, n, speed);
                       });
 }
 
@@ -317,21 +339,27 @@ template <int Dim> void LevelResidual<Dim>::spectral_radius(const std::vector<St
                 sound[i] = m_gas.sound_speed(w);
                 lambda[first + i] = 0.0;
             }
-            // (|u.A| + a |A|) of cell c (in this block) through area vector A.
-            auto add = [&](std::int32_t c, const Vec<Dim>& area) {
+            // (|u.A - s |A|| + a |A|) of cell c (in this block) through area vector A sweeping
+            // the volume rate s |A| (the sign of A does not matter: both flip together).
+            auto add = [&](std::int32_t c, const Vec<Dim>& area, double volume_rate) {
                 const std::size_t i = static_cast<std::size_t>(c) - first;
                 lambda[static_cast<std::size_t>(c)] +=
-                    std::abs(u[i].dot(area)) + sound[i] * area.norm();
+                    std::abs(u[i].dot(area) - volume_rate) + sound[i] * area.norm();
+            };
+            const auto rate = [](const std::vector<double>& rates, std::size_t k) {
+                return rates.empty() ? 0.0 : rates[k];
             };
             for_block_face_sides(b, [&](std::size_t cell, std::size_t, std::size_t face) {
-                add(static_cast<std::int32_t>(cell), L.face_area[face]);
+                add(static_cast<std::int32_t>(cell), L.face_area[face], rate(m_motion.face, face));
             });
             for (const std::int32_t k : CellBlocks::entries(b, B.boundary_first, B.boundary))
                 add(L.boundary_cell[static_cast<std::size_t>(k)],
-                    L.boundary_area[static_cast<std::size_t>(k)]);
+                    L.boundary_area[static_cast<std::size_t>(k)],
+                    rate(m_motion.boundary, static_cast<std::size_t>(k)));
             for (const std::int32_t w : CellBlocks::entries(b, B.wall_first, B.wall))
                 add(L.wall_cell[static_cast<std::size_t>(w)],
-                    L.wall_area[static_cast<std::size_t>(w)]);
+                    L.wall_area[static_cast<std::size_t>(w)],
+                    rate(m_motion.wall, static_cast<std::size_t>(w)));
         }
     });
 }

@@ -11,6 +11,10 @@
 /// - Wall pieces: the numerical flux between the state reconstructed at the wall centroid and
 ///   its mirror image about the wall (moving with the wall's velocity): no mass crosses it,
 ///   and its momentum flux is the pressure force on the body.
+/// - Moving faces (set_face_motion): every flux is the ALE flux through a face sweeping its
+///   volume rate, the far field is characteristic relative to the moving box face, and a wall
+///   piece's ghost mirrors the velocity relative to the wall's normal speed. A fixed level (the
+///   steady solver's) passes face speed 0 everywhere, as before motion existed.
 /// - Second order: primitive variables (rho, u, p) reconstructed linearly from limited
 ///   least-squares gradients; a reconstructed state with rho <= 0 or p <= 0 falls back to the
 ///   cell value on that face (counted: positivity_fallbacks()).
@@ -21,6 +25,7 @@
 #include "solver/flux/numerical_flux.hpp"
 #include "solver/flux/van_leer_batch.hpp"
 #include "solver/mesh/flow_level.hpp"
+#include "solver/motion/face_motion.hpp"
 #include "solver/physics/gas.hpp"
 #include "solver/reconstruction/least_squares.hpp"
 #include "solver/reconstruction/limiters.hpp"
@@ -65,14 +70,23 @@ template <int Dim> class LevelResidual {
     /// update are reused (the Runge-Kutta stages after the first freeze them).
     void residual(const std::vector<State>& q, std::vector<State>& r, bool update_reconstruction);
 
-    /// Per cell: the sum over its faces, boundary faces and walls of (|u.n| + a) |A|, the
-    /// convective spectral radius; the local pseudo-time step is cfl V / lambda.
+    /// Per cell: the sum over its faces, boundary faces and walls of (|u.n - s| + a) |A| (s the
+    /// face's normal speed), the convective spectral radius; the local pseudo-time step is
+    /// cfl V / lambda.
     void spectral_radius(const std::vector<State>& q, std::vector<double>& lambda) const;
 
     /// The flux through every wall piece in the last residual() call (through its area
     /// vector, already multiplied by its area): the loads integrate its momentum part.
     const std::vector<State>& wall_fluxes() const { return m_wall_flux; }
     const FlowLevel<Dim>& level() const { return m_level; }
+    /// What the domain boundaries see from now on (the freestream turns in the body frame of a
+    /// rolling or pitching domain).
+    void set_boundary(const BoundaryData<Dim>& boundary) { m_boundary = boundary; }
+    const BoundaryData<Dim>& boundary() const { return m_boundary; }
+    /// The swept volume rates of this level's pieces from now on (empty: at rest). Throws
+    /// std::invalid_argument if the sizes do not match the level.
+    void set_face_motion(FaceMotion<Dim> motion);
+    const FaceMotion<Dim>& face_motion() const { return m_motion; }
     const Gas& gas() const { return m_gas; }
     const SpatialScheme& scheme() const { return m_scheme; }
 
@@ -107,6 +121,7 @@ template <int Dim> class LevelResidual {
     Gas m_gas;
     SpatialScheme m_scheme;
     BoundaryData<Dim> m_boundary;
+    FaceMotion<Dim> m_motion;
     /// How interior faces get their states: the cell value (first order), the cell's limited
     /// gradient (stored limited), or van Albada's edge form. Fixed per level, so each face loop
     /// is compiled for its case and flux scheme, with no branch on either per face.
@@ -136,11 +151,12 @@ template <int Dim> class LevelResidual {
     /// visit(cell, other, face) for each side of an interior face that block b holds: both
     /// sides of its inner faces, its own side of its cut faces (so only b's cells are visited).
     template <class Visit> void for_block_face_sides(std::size_t b, Visit visit) const;
-    /// Flux through `area` (zero if it has none) between the state of `cell` at point k of
-    /// `centroids` and the ghost state ghost_of(inside, unit normal).
-    template <class GhostOf> State ghost_flux(std::size_t cell,
-                                              const std::vector<Vec<Dim>>& centroids, std::size_t k,
-                                              const Vec<Dim>& area, GhostOf ghost_of) const;
+    /// Flux through `area` (zero if it has none), sweeping `volume_rate`, between the state of
+    /// `cell` at point k of `centroids` and the ghost state ghost_of(inside, unit normal, face
+    /// speed).
+    template <class GhostOf>
+    State ghost_flux(std::size_t cell, const std::vector<Vec<Dim>>& centroids, std::size_t k,
+                     const Vec<Dim>& area, double volume_rate, GhostOf ghost_of) const;
 
     CellBlocks m_blocks;
     std::vector<PrimitiveVector<Dim>> m_primitive;

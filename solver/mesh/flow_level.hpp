@@ -19,6 +19,12 @@
 ///   coarsest level).
 /// - On the fine level a cell is a control volume: one mesh cell, or several when small cut
 ///   cells are merged into a neighbour (control_volume maps mesh cells to them).
+/// - Every face, boundary face and wall piece also stores its area moment about the origin,
+///   M = integral of x cross n dS = c x A for a flat piece (c its centroid), summed over the
+///   pieces a merged or coarse face gathers: a rigid rotation with angular velocity omega about
+///   a point p moves such a face with the swept volume rate s |A| = omega . (M - p x A),
+///   exactly, on every level (solver/motion/face_motion.hpp). In 2D the moment is the scalar
+///   z component (x A_y - y A_x), in 3D a vector.
 /// Lengths in geometry units; volumes are areas in 2D.
 
 #include "common/core/vec.hpp"
@@ -28,6 +34,20 @@
 #include <vector>
 
 namespace cartwheel {
+
+/// The area moment of a face (see the file comment): a 1-vector (z) in 2D, a 3-vector in 3D.
+template <int Dim> using AreaMoment = Eigen::Matrix<double, Dim == 3 ? 3 : 1, 1>;
+
+/// c x A: the area moment about the origin of a flat piece of centroid c and area vector A.
+template <int Dim> AreaMoment<Dim> area_moment(const Vec<Dim>& centroid, const Vec<Dim>& area) {
+    if constexpr (Dim == 3) {
+        return centroid.cross(area);
+    } else {
+        AreaMoment<2> m;
+        m[0] = centroid.x() * area.y() - centroid.y() * area.x();
+        return m;
+    }
+}
 
 template <int Dim> struct FlowLevel {
     // Cells.
@@ -39,18 +59,21 @@ template <int Dim> struct FlowLevel {
     std::vector<std::array<std::int32_t, 2>> face_cells;
     std::vector<Vec<Dim>> face_area;
     std::vector<Vec<Dim>> face_centroid;
+    std::vector<AreaMoment<Dim>> face_moment;
 
     // Domain-box faces.
     std::vector<std::int32_t> boundary_cell;
     std::vector<std::uint8_t> boundary_side;
     std::vector<Vec<Dim>> boundary_area;
     std::vector<Vec<Dim>> boundary_centroid;
+    std::vector<AreaMoment<Dim>> boundary_moment;
 
     // Wall pieces.
     std::vector<std::int32_t> wall_cell;
     std::vector<std::int32_t> wall_component;
     std::vector<Vec<Dim>> wall_area;
     std::vector<Vec<Dim>> wall_centroid;
+    std::vector<AreaMoment<Dim>> wall_moment;
 
     /// Cell of the next coarser level containing each cell (empty on the coarsest).
     std::vector<std::int32_t> parent;

@@ -46,21 +46,25 @@ template <int Dim> FlowLevel<Dim> fine_level(const CartesianMesh<Dim>& mesh) {
             level.face_cells.push_back({owner, neighbour});
             level.face_area.push_back(area);
             level.face_centroid.push_back(centre);
+            level.face_moment.push_back(area_moment<Dim>(centre, area));
         } else {
             const int side = -1 - neighbour; // 2 axis + side
             level.boundary_cell.push_back(owner);
             level.boundary_side.push_back(static_cast<std::uint8_t>(side));
             level.boundary_area.push_back(side % 2 == 0 ? Vec<Dim>(-area) : area);
             level.boundary_centroid.push_back(centre);
+            level.boundary_moment.push_back(area_moment<Dim>(centre, level.boundary_area.back()));
         }
     }
     level.wall_cell = mesh.wall_cell;
     level.wall_component = mesh.wall_component;
     level.wall_area.resize(mesh.wall_count());
     level.wall_centroid.resize(mesh.wall_count());
+    level.wall_moment.resize(mesh.wall_count());
     for (std::size_t w = 0; w < mesh.wall_count(); ++w) {
         level.wall_area[w] = to_vec<Dim>(mesh.wall_area[w]);
         level.wall_centroid[w] = to_vec<Dim>(mesh.wall_centroid[w]);
+        level.wall_moment[w] = area_moment<Dim>(level.wall_centroid[w], level.wall_area[w]);
     }
     return level;
 }
@@ -72,6 +76,7 @@ template <int Dim> struct Gathered {
     Vec<Dim> area;
     Vec<Dim> weighted_centroid; ///< centroid x |area|
     double weight;              ///< |area|
+    AreaMoment<Dim> moment;     ///< summed exactly (the swept volume of a rotation is linear in it)
 };
 
 template <int Dim> std::vector<Gathered<Dim>> gather(std::vector<Gathered<Dim>> pieces) {
@@ -83,6 +88,7 @@ template <int Dim> std::vector<Gathered<Dim>> gather(std::vector<Gathered<Dim>> 
             out.back().area += p.area;
             out.back().weighted_centroid += p.weighted_centroid;
             out.back().weight += p.weight;
+            out.back().moment += p.moment;
         } else {
             out.push_back(p);
         }
@@ -121,18 +127,21 @@ template <int Dim> FlowLevel<Dim> coarse_level(const FlowLevel<Dim>& fine,
             static_cast<std::uint32_t>(parent[static_cast<std::size_t>(fine.face_cells[f][1])]);
         if (a == b) continue;
         Vec<Dim> area = fine.face_area[f];
+        AreaMoment<Dim> moment = fine.face_moment[f];
         if (a > b) {
             std::swap(a, b);
             area = -area;
+            moment = -moment;
         }
         const double weight = fine.face_area[f].norm();
-        faces.push_back({pair_key(a, b), area, weight * fine.face_centroid[f], weight});
+        faces.push_back({pair_key(a, b), area, weight * fine.face_centroid[f], weight, moment});
     }
     for (const auto& g : gather(std::move(faces))) {
         level.face_cells.push_back({static_cast<std::int32_t>(g.key >> 32),
                                     static_cast<std::int32_t>(g.key & 0xffffffffu)});
         level.face_area.push_back(g.area);
         level.face_centroid.push_back(g.weighted_centroid / g.weight);
+        level.face_moment.push_back(g.moment);
     }
 
     std::vector<Gathered<Dim>> boundary;
@@ -141,13 +150,14 @@ template <int Dim> FlowLevel<Dim> coarse_level(const FlowLevel<Dim>& fine,
             static_cast<std::uint32_t>(parent[static_cast<std::size_t>(fine.boundary_cell[b])]);
         const double weight = fine.boundary_area[b].norm();
         boundary.push_back({pair_key(p, fine.boundary_side[b]), fine.boundary_area[b],
-                            weight * fine.boundary_centroid[b], weight});
+                            weight * fine.boundary_centroid[b], weight, fine.boundary_moment[b]});
     }
     for (const auto& g : gather(std::move(boundary))) {
         level.boundary_cell.push_back(static_cast<std::int32_t>(g.key >> 32));
         level.boundary_side.push_back(static_cast<std::uint8_t>(g.key & 0xffu));
         level.boundary_area.push_back(g.area);
         level.boundary_centroid.push_back(g.weighted_centroid / g.weight);
+        level.boundary_moment.push_back(g.moment);
     }
 
     std::vector<Gathered<Dim>> walls;
@@ -156,7 +166,8 @@ template <int Dim> FlowLevel<Dim> coarse_level(const FlowLevel<Dim>& fine,
             static_cast<std::uint32_t>(parent[static_cast<std::size_t>(fine.wall_cell[w])]);
         const double weight = fine.wall_area[w].norm();
         walls.push_back({pair_key(p, static_cast<std::uint32_t>(fine.wall_component[w])),
-                         fine.wall_area[w], weight * fine.wall_centroid[w], weight});
+                         fine.wall_area[w], weight * fine.wall_centroid[w], weight,
+                         fine.wall_moment[w]});
     }
     for (const auto& g : gather(std::move(walls))) {
         level.wall_cell.push_back(static_cast<std::int32_t>(g.key >> 32));
@@ -164,6 +175,7 @@ template <int Dim> FlowLevel<Dim> coarse_level(const FlowLevel<Dim>& fine,
         level.wall_area.push_back(g.area);
         level.wall_centroid.push_back(g.weight > 0.0 ? Vec<Dim>(g.weighted_centroid / g.weight)
                                                      : level.centroid[g.key >> 32]);
+        level.wall_moment.push_back(g.moment);
     }
     return level;
 }

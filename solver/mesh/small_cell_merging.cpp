@@ -113,6 +113,7 @@ template <int Dim> FlowLevel<Dim> merge_cells(FlowLevel<Dim> fine, const CellMer
         out.face_cells.push_back({a, b});
         out.face_area.push_back(fine.face_area[f]);
         out.face_centroid.push_back(fine.face_centroid[f]);
+        out.face_moment.push_back(fine.face_moment[f]);
     }
     out.boundary_cell.resize(fine.boundary_count());
     std::transform(fine.boundary_cell.begin(), fine.boundary_cell.end(), out.boundary_cell.begin(),
@@ -120,11 +121,13 @@ template <int Dim> FlowLevel<Dim> merge_cells(FlowLevel<Dim> fine, const CellMer
     out.boundary_side = std::move(fine.boundary_side);
     out.boundary_area = std::move(fine.boundary_area);
     out.boundary_centroid = std::move(fine.boundary_centroid);
+    out.boundary_moment = std::move(fine.boundary_moment);
     out.wall_cell.resize(fine.wall_count());
     std::transform(fine.wall_cell.begin(), fine.wall_cell.end(), out.wall_cell.begin(), renumber);
     out.wall_component = std::move(fine.wall_component);
     out.wall_area = std::move(fine.wall_area);
     out.wall_centroid = std::move(fine.wall_centroid);
+    out.wall_moment = std::move(fine.wall_moment);
     out.control_volume = cv;
     return out;
 }

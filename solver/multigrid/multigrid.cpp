@@ -4,6 +4,8 @@
 #include <tbb/combinable.h>
 #include <tbb/parallel_for.h>
 
+#include <stdexcept>
+
 namespace cartwheel {
 
 namespace {
@@ -59,10 +61,39 @@ template <int Dim> bool Multigrid<Dim>::physical(const State& q) const {
     return q[Dim + 1] - kinetic > 0.0;
 }
 
+template <int Dim>
+void Multigrid<Dim>::set_physical_time(double coefficient, std::vector<State> fine_source) {
+    if (!(coefficient >= 0.0) ||
+        (!fine_source.empty() && fine_source.size() != m_levels[0].q.size()))
+        throw std::invalid_argument("Multigrid::set_physical_time: bad coefficient or source size");
+    m_time_coefficient = coefficient;
+    m_fine_source = !fine_source.empty();
+    m_levels[0].forcing = std::move(fine_source);
+}
+
+template <int Dim> void Multigrid<Dim>::set_boundary(const BoundaryData<Dim>& boundary) {
+    for (Level& L : m_levels) L.residual->set_boundary(boundary);
+}
+
+template <int Dim> void Multigrid<Dim>::set_face_motion(std::size_t k, FaceMotion<Dim> motion) {
+    m_levels.at(k).residual->set_face_motion(std::move(motion));
+}
+
+template <int Dim> void Multigrid<Dim>::add_forcing_and_time_term(Level& L,
+                                                                  const std::vector<State>& q,
+                                                                  std::vector<State>& r) {
+    if (L.forced) for_cells(r.size(), [&](std::size_t i) { r[i] += L.forcing[i]; });
+    if (m_time_coefficient > 0.0) {
+        const double c = m_time_coefficient;
+        const auto& volume = L.mesh->volume;
+        for_cells(r.size(), [&](std::size_t i) { r[i] += (c * volume[i]) * q[i]; });
+    }
+}
+
 template <int Dim> void Multigrid<Dim>::evaluate_residual(std::size_t k) {
     Level& L = m_levels[k];
     L.residual->residual(L.q, L.r, true);
-    if (L.forced) for_cells(L.r.size(), [&](std::size_t i) { L.r[i] += L.forcing[i]; });
+    add_forcing_and_time_term(L, L.q, L.r);
 }
 
 template <int Dim> void Multigrid<Dim>::smooth(std::size_t k) {
@@ -72,13 +103,19 @@ template <int Dim> void Multigrid<Dim>::smooth(std::size_t k) {
     L.residual->spectral_radius(L.q, L.lambda);
     const auto& alphas = m_settings.rk_coefficients;
     tbb::combinable<std::size_t> guards([] { return std::size_t{0}; });
+    const double c = m_time_coefficient;
+    const auto& volume = L.mesh->volume;
     for (std::size_t stage = 0; stage < alphas.size(); ++stage) {
         L.residual->residual(L.q, L.r, stage == 0);
         const double step = alphas[stage] * m_settings.cfl;
         for_cells(n, [&](std::size_t i) {
             State rate = L.r[i];
             if (L.forced) rate += L.forcing[i];
-            const State next = L.q_start[i] - (step / L.lambda[i]) * rate;
+            const double tau = step / L.lambda[i];
+            // Dual time: c V Q at the new stage value (Melson et al.), in the denominator.
+            const State next =
+                c > 0.0 ? State((L.q_start[i] - tau * rate) / (1.0 + tau * c * volume[i]))
+                        : State(L.q_start[i] - tau * rate);
             if (physical(next)) {
                 L.q[i] = next;
             } else {
@@ -109,7 +146,8 @@ template <int Dim> void Multigrid<Dim>::prolong_solution(std::size_t k) {
 }
 
 template <int Dim> void Multigrid<Dim>::cycle(std::size_t top) {
-    for (std::size_t k = 0; k < m_levels.size(); ++k) m_levels[k].forced = k > top;
+    for (std::size_t k = 0; k < m_levels.size(); ++k)
+        m_levels[k].forced = k > top || (k == 0 && m_fine_source);
     cycle_from(top);
 }
 
@@ -122,7 +160,7 @@ template <int Dim> void Multigrid<Dim>::cycle_from(std::size_t k) {
     // first stage (frozen, as in its later stages): at convergence the same R(Q), and the
     // fine level's costliest part (the limiter) is not computed a third time per cycle.
     L.residual->residual(L.q, L.r, false);
-    if (L.forced) for_cells(L.r.size(), [&](std::size_t i) { L.r[i] += L.forcing[i]; });
+    add_forcing_and_time_term(L, L.q, L.r);
     if (coarsest) return;
 
     // Restrict the state and the residual; the forcing makes the coarse problem reproduce the
@@ -135,6 +173,11 @@ template <int Dim> void Multigrid<Dim>::cycle_from(std::size_t k) {
     for (std::size_t i = 0; i < L.r.size(); ++i)
         C.forcing[static_cast<std::size_t>(parent[i])] += L.r[i];
     C.residual->residual(C.q, C.r_restricted, true);
+    if (m_time_coefficient > 0.0) { // the coarse operator's own c V Q at the restricted state
+        const double c = m_time_coefficient;
+        for_cells(C.q.size(),
+                  [&](std::size_t p) { C.r_restricted[p] += (c * C.mesh->volume[p]) * C.q[p]; });
+    }
     for_cells(C.q.size(), [&](std::size_t p) { C.forcing[p] -= C.r_restricted[p]; });
     C.forced = true;
 

@@ -9,6 +9,15 @@
 /// in the others. A stage that would leave a cell with rho <= 0 or p <= 0 leaves that cell at
 /// Q^(0) instead (counted: positivity_guards()).
 ///
+/// Dual time (set_physical_time, solver/unsteady/): the physical-time derivative of the BDF
+/// schemes, V (c Q + b), joins the residual: R*(Q) = R(Q) + c V Q + S with c = a0 / dt and the
+/// fixed source S = V b (b from the earlier time levels) given per fine cell. S enters as the
+/// fine level's forcing, so FAS carries it to the coarse levels; c V Q is part of every
+/// level's operator (coarse volumes on coarse levels). In each stage c V Q is taken at the new
+/// stage value (Melson, Sanetrik and Atkins 1993), so its diagonal joins the denominator:
+///   Q^(k) = (Q^(0) - alpha_k (cfl / lambda) (R(Q^(k-1)) + P)) / (1 + alpha_k cfl c V / lambda),
+/// which keeps a pseudo-time step of any size stable against a physical step of any size.
+///
 /// FAS (Brandt; Jameson's multigrid for the Euler equations): on level k after pre-smoothing,
 /// the coarse level k+1 starts from the volume average of the fine state and solves
 ///   R_{k+1}(Q) + P_{k+1} = 0,  P_{k+1} = sum over children of (R_k + P_k) - R_{k+1}(Q_{k+1}^0),
@@ -78,6 +87,19 @@ template <int Dim> class Multigrid {
     /// The solution of level k (for full multigrid).
     std::vector<State>& solution(std::size_t k) { return m_levels[k].q; }
 
+    /// Dual time: from now on every level's operator includes c V Q and the fine level the
+    /// fixed source `fine_source` (per fine cell, extensive; see the file comment). c = 0 and
+    /// an empty source: the steady problem again.
+    void set_physical_time(double coefficient, std::vector<State> fine_source);
+    /// The boundary data every level sees from now on.
+    void set_boundary(const BoundaryData<Dim>& boundary);
+    /// The face motion of level k from now on (solver/motion/face_motion.hpp).
+    void set_face_motion(std::size_t k, FaceMotion<Dim> motion);
+    /// The fine level's flow geometry.
+    const FlowLevel<Dim>& fine_level() const { return *m_levels.front().mesh; }
+    /// The flow geometry of level k.
+    const FlowLevel<Dim>& level(std::size_t k) const { return *m_levels[k].mesh; }
+
     /// One multigrid cycle starting on level `top` (0: the fine mesh). Afterwards
     /// residual(top) holds R(Q) + P of level `top` at the smoothed state, before the
     /// coarse-grid correction (the figure a cycle is monitored by), evaluated with the
@@ -120,12 +142,16 @@ template <int Dim> class Multigrid {
     /// damped), smoothed if the settings ask for it; counts the corrections it drops.
     void correct_from_coarse(std::size_t k);
     bool physical(const State& q) const;
+    /// r += forcing (if the level is forced) + c V q (if dual time): R* of the level from R.
+    void add_forcing_and_time_term(Level& L, const std::vector<State>& q, std::vector<State>& r);
 
     std::vector<Level> m_levels;
     Gas m_gas;
     MultigridSettings m_settings;
     std::size_t m_guards = 0;
     std::size_t m_rejected = 0;
+    double m_time_coefficient = 0.0; ///< c of the dual-time term (0: steady)
+    bool m_fine_source = false;      ///< the fine level carries the dual-time source
 };
 
 } // namespace cartwheel

@@ -21,12 +21,29 @@ std::string bytes_text(const std::vector<std::byte>& b) {
 
 } // namespace
 
+namespace {
+
+template <int Dim> std::vector<double> flattened(const std::vector<Conserved<Dim>>& state) {
+    constexpr int n = Dim + 2;
+    std::vector<double> flat(state.size() * n);
+    for (std::size_t i = 0; i < state.size(); ++i)
+        for (int e = 0; e < n; ++e) flat[i * n + static_cast<std::size_t>(e)] = state[i][e];
+    return flat;
+}
+
+template <int Dim> std::vector<Conserved<Dim>> unflattened(const std::vector<double>& flat) {
+    constexpr int n = Dim + 2;
+    std::vector<Conserved<Dim>> state(flat.size() / n);
+    for (std::size_t i = 0; i < state.size(); ++i)
+        for (int e = 0; e < n; ++e) state[i][e] = flat[i * n + static_cast<std::size_t>(e)];
+    return state;
+}
+
+} // namespace
+
 template <int Dim>
 void write_restart(const std::filesystem::path& path, const RestartData<Dim>& data) {
-    constexpr int n = Dim + 2;
-    std::vector<double> flat(data.state.size() * n);
-    for (std::size_t i = 0; i < data.state.size(); ++i)
-        for (int e = 0; e < n; ++e) flat[i * n + static_cast<std::size_t>(e)] = data.state[i][e];
+    const std::vector<double> flat = flattened<Dim>(data.state);
     const std::vector<std::int64_t> cycle{data.cycle};
     const std::vector<double> reference{data.reference_residual};
     const std::vector<std::uint64_t> mesh{data.mesh_id};
@@ -39,7 +56,20 @@ void write_restart(const std::filesystem::path& path, const RestartData<Dim>& da
     writer.add_array("mesh_id", mesh);
     writer.add_bytes("forces_csv", text_bytes(data.forces_csv));
     writer.add_bytes("history_csv", text_bytes(data.history_csv));
+    if (!data.previous_state.empty()) {
+        writer.add_array("previous_state", flattened<Dim>(data.previous_state));
+        writer.add_array("times", std::vector<double>{data.time, data.previous_time});
+        writer.add_bytes("steps_csv", text_bytes(data.steps_csv));
+    }
     writer.write(path);
+}
+
+std::int64_t read_restart_cycle(const std::filesystem::path& path, int dimension) {
+    ContainerReader reader(path, ContainerKind::restart, dimension);
+    const auto cycle = reader.array<std::int64_t>("cycle");
+    if (cycle.size() != 1)
+        throw InputError(fmt::format("{}: malformed restart (cycle)", path.string()));
+    return cycle.front();
 }
 
 template <int Dim> RestartData<Dim> read_restart(const std::filesystem::path& path,
@@ -73,6 +103,16 @@ template <int Dim> RestartData<Dim> read_restart(const std::filesystem::path& pa
     data.reference_residual = reference.front();
     data.forces_csv = bytes_text(reader.bytes("forces_csv"));
     data.history_csv = bytes_text(reader.bytes("history_csv"));
+    if (reader.has("previous_state")) {
+        const auto previous = reader.array<double>("previous_state");
+        const auto times = reader.array<double>("times");
+        if (previous.size() != cells * n || times.size() != 2)
+            throw InputError(fmt::format("{}: malformed restart (previous state)", path.string()));
+        data.previous_state = unflattened<Dim>(previous);
+        data.time = times[0];
+        data.previous_time = times[1];
+        if (reader.has("steps_csv")) data.steps_csv = bytes_text(reader.bytes("steps_csv"));
+    }
     return data;
 }
 

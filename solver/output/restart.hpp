@@ -22,6 +22,13 @@ template <int Dim> struct RestartData {
     std::vector<Conserved<Dim>> state; ///< per fine cell
     std::string forces_csv;            ///< the tables so far (CsvTable::text)
     std::string history_csv;
+    /// Dual time only (empty when steady): the state of the step before `state`, its time
+    /// level (BDF2 needs both), and the times of the two (solver units). `cycle` then counts
+    /// physical steps.
+    std::vector<Conserved<Dim>> previous_state;
+    double time = 0.0;          ///< time of `state`
+    double previous_time = 0.0; ///< time of `previous_state`
+    std::string steps_csv;      ///< dual time: the per-step table so far
 };
 
 /// Writes atomically.
@@ -30,6 +37,9 @@ void write_restart(const std::filesystem::path& path, const RestartData<Dim>& da
 
 /// Reads and checks: kind, dimension, checksums; refuses (InputError, one line) a restart of
 /// another case, of another mesh (content id) or with another cell count.
+/// The cycle (step) a restart file was written at, read without checking it against a mesh (a
+/// premeshed run needs it to know which step's mesh the restart belongs to).
+std::int64_t read_restart_cycle(const std::filesystem::path& path, int dimension);
 template <int Dim> RestartData<Dim> read_restart(const std::filesystem::path& path,
                                                  const std::string& case_name,
                                                  std::uint64_t mesh_id, std::size_t cells);

@@ -11,6 +11,7 @@
 #include "solver/output/restart.hpp"
 #include "solver/output/vtk_series.hpp"
 #include "solver/output/vtk_solution.hpp"
+#include "solver/session/flow_session.hpp"
 #include "solver/settings.hpp"
 #include "solver/steady/loads_window.hpp"
 
@@ -30,36 +31,6 @@
 namespace cartwheel {
 
 namespace {
-
-/// L2 norm over cells of R/V, per equation.
-template <int Dim>
-Conserved<Dim> residual_norms(const std::vector<Conserved<Dim>>& r, const FlowLevel<Dim>& level) {
-    Conserved<Dim> sum = Conserved<Dim>::Zero();
-    for (std::size_t i = 0; i < r.size(); ++i) sum += (r[i] / level.volume[i]).cwiseAbs2();
-    return (sum / static_cast<double>(std::max<std::size_t>(r.size(), 1))).cwiseSqrt();
-}
-
-/// The cell with the largest |density residual| / volume (the one the L2 norm is most
-/// sensitive to), for the log: a convergence stall usually sits in a few cells.
-template <int Dim>
-std::size_t worst_residual_cell(const std::vector<Conserved<Dim>>& r, const FlowLevel<Dim>& level) {
-    std::size_t worst = 0;
-    double largest = -1.0;
-    for (std::size_t i = 0; i < r.size(); ++i)
-        if (const double v = std::abs(r[i][0]) / level.volume[i]; v > largest) {
-            largest = v;
-            worst = i;
-        }
-    return worst;
-}
-
-/// First cell whose state or residual is not finite, or -1.
-template <int Dim> std::int64_t first_non_finite(const std::vector<Conserved<Dim>>& q,
-                                                 const std::vector<Conserved<Dim>>& r) {
-    for (std::size_t i = 0; i < q.size(); ++i)
-        if (!q[i].allFinite() || !r[i].allFinite()) return static_cast<std::int64_t>(i);
-    return -1;
-}
 
 std::vector<std::string> history_columns(int dim, const std::vector<std::string>& coefficients) {
     std::vector<std::string> c{"cycle", "wall_s", "res_rho"};
@@ -87,25 +58,6 @@ std::vector<std::string> forces_columns(int dim, const std::vector<std::string>&
 
 namespace {
 
-/// Frees what the solver copied into its flow levels (faces, walls, centroids, multigrid
-/// parents): about 200 B per cell of a 3D mesh that would otherwise sit idle through the run.
-/// What stays (cell keys, levels, regions, flags, volumes, components, the wetted surface) is
-/// what the snapshots need.
-template <int Dim> void release_flow_geometry(CartesianMesh<Dim>& mesh) {
-    auto drop = [](auto& v) { std::remove_reference_t<decltype(v)>().swap(v); };
-    drop(mesh.centroid);
-    drop(mesh.face_cells);
-    drop(mesh.face_axis);
-    drop(mesh.face_area);
-    drop(mesh.face_centroid);
-    drop(mesh.wall_cell);
-    drop(mesh.wall_component);
-    drop(mesh.wall_area);
-    drop(mesh.wall_centroid);
-    drop(mesh.parent);
-    drop(mesh.coarse_volume);
-}
-
 /// The steady solve; `releasable`, if given, is `mesh` itself, whose flow geometry may be freed
 /// once the flow levels hold it.
 template <int Dim> SteadyReport solve_steady_on(const Case& c, const CartesianMesh<Dim>& mesh,
@@ -116,22 +68,11 @@ template <int Dim> SteadyReport solve_steady_on(const Case& c, const CartesianMe
     auto seconds = [&] {
         return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     };
-    const Gas gas{c.freestream.gamma};
-    std::vector<FlowLevel<Dim>> levels = make_flow_levels(
-        mesh, options.multigrid_levels >= 0 ? options.multigrid_levels : c.solver.multigrid_levels,
-        c.solver.small_cell_fraction.value_or(default_small_cell_fraction(Dim)));
-    if (releasable) release_flow_geometry(*releasable);
-    for (std::size_t k = 1; k < levels.size(); ++k) release_reconstruction_points(levels[k]);
-    const BoundaryData<Dim> boundary = boundary_data_of<Dim>(c, gas);
-    // Held by pointer so that its working memory can be freed before the final snapshot.
-    auto multigrid = std::make_unique<Multigrid<Dim>>(
-        levels, gas, spatial_scheme_of(c.solver), boundary, multigrid_settings_of(c.solver, Dim));
-    Multigrid<Dim>& mg = *multigrid;
-    std::vector<std::size_t> level_cells;
-    for (const auto& level : levels) level_cells.push_back(level.cell_count());
-    spdlog::info("solver: {} cells, {} faces, {} walls; {} multigrid level(s) of {} cells",
-                 levels[0].cell_count(), levels[0].face_count(), levels[0].wall_count(),
-                 levels.size(), fmt::join(level_cells, ", "));
+    FlowSession<Dim> session(c, mesh, options.multigrid_levels, releasable);
+    const Gas& gas = session.gas();
+    const std::vector<FlowLevel<Dim>>& levels = session.levels();
+    const BoundaryData<Dim>& boundary = session.boundary();
+    Multigrid<Dim>& mg = session.multigrid();
 
     SteadyReport report;
     report.levels = levels.size();
@@ -150,7 +91,6 @@ template <int Dim> SteadyReport solve_steady_on(const Case& c, const CartesianMe
     reference.area = c.reference.area;
     reference.length = c.reference.length;
     reference.alpha_deg = c.freestream.alpha_deg;
-    const double p_inf = boundary.freestream.p;
     const double delta_deg =
         c.motion.canards && c.motion.canards->mode == CanardSettings::Mode::fixed
             ? c.motion.canards->fixed_deg
@@ -192,14 +132,7 @@ template <int Dim> SteadyReport solve_steady_on(const Case& c, const CartesianMe
         write_restart(restart_path, data);
     };
 
-    auto loads_now = [&] {
-        const auto per_component =
-            integrate_wall_loads(mg.discretization(0), p_inf, c.reference.moment_centre,
-                                 std::max<std::size_t>(components.size(), 1));
-        ForceMoment total;
-        for (const auto& l : per_component) total += l;
-        return std::pair{total, per_component};
-    };
+    auto loads_now = [&] { return session.loads(); };
 
     const int cap = options.max_cycles >= 0 ? options.max_cycles : c.time.cycles;
     const double target = c.time.residual_drop;
@@ -350,13 +283,14 @@ template <int Dim> SteadyReport solve_steady_on(const Case& c, const CartesianMe
         q = std::move(mg.solution());
         const std::vector<Conserved<Dim>> r = mg.residual(0);
         std::vector<Conserved<Dim>>().swap(last_good);
-        multigrid.reset();
+        session.release_multigrid();
         snapshots.write(cycle, true, q, r, wall_pressure);
     }
     if (options.refine_marks) {
         const RefineMarkSettings& settings = *options.refine_marks;
-        const VelocitySensors sensors = velocity_sensors<Dim>(
-            mesh, levels[0], gas, multigrid ? mg.solution() : q, boundary.freestream.u.norm());
+        const VelocitySensors sensors =
+            velocity_sensors<Dim>(mesh, levels[0], gas, session.has_multigrid() ? mg.solution() : q,
+                                  boundary.freestream.u.norm());
         log_sensor_counts(sensors, settings.threshold);
         const RefineMarks<Dim> marks = refine_marks_of<Dim>(mesh, levels[0], sensors, settings);
         write_refine_marks(settings.output, marks);
@@ -375,10 +309,7 @@ template <int Dim> SteadyReport solve_steady_on(const Case& c, const CartesianMe
                  : report.interrupted   ? "interrupted"
                                         : "cycle cap reached",
                  report.seconds);
-    // The threads the run could use: the smaller of the arena and a global_control limit.
-    const auto threads = static_cast<int>(std::min<std::size_t>(
-        static_cast<std::size_t>(tbb::this_task_arena::max_concurrency()),
-        tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism)));
+    const int threads = solver_threads();
     if (cycles_run > 0)
         spdlog::info("cost: {:.4f} s per cycle, {:.3f} us x cores per cell per cycle ({} threads), "
                      "peak memory {} bytes per cell",
