@@ -13,7 +13,14 @@
 #                                   wrap-around pair of a periodic motion included)
 #   4. out/summary.txt              steps, unique meshes, bytes per step, operator non-zeros,
 #                                   swept cells per step; printed when it is (re)made
-#   (5. the solve joins here when the solver lands.)
+#   5. out/solve/                   the dual-time solve over the meshes and operators (`make
+#                                   solve`): forces.csv, steps.csv, history.csv, averages.csv,
+#                                   restart.cwr, the .pvd series; out/solve.txt, its summary
+#                                   (wall time per step, the averaged loads), marks it done.
+#                                   A solve stopped by Ctrl-C or SIGTERM wrote its restart, and
+#                                   a rerun resumes from it (as from the last output.restart_every
+#                                   restart after a crash) when it is newer than the case file,
+#                                   the solver and the operators' summary; else it starts afresh.
 #
 # Every product is one target with its true prerequisites (the case file, the surface files it
 # names, the executable that makes it, and the meshes an operator maps between), and is
@@ -38,6 +45,7 @@
 BIN         ?= ../../build/bin
 MESHER      ?= $(BIN)/mesher
 REMAP       ?= $(BIN)/remap
+SOLVER      ?= $(BIN)/solver
 CASE        ?= case.toml
 OUT         ?= out
 DIFFERENCES ?= yes
@@ -50,12 +58,13 @@ threads = $(or $(THREADS),$(if $(filter 0,$(make_jobs)),1,$(shell j=$(make_jobs)
 
 PIPELINE_DIR := $(dir $(lastword $(MAKEFILE_LIST)))
 SUMMARY_SCRIPT := $(PIPELINE_DIR)pipeline-summary.sh
+SOLVE_SUMMARY_SCRIPT := $(PIPELINE_DIR)solve-summary.sh
 
 .DELETE_ON_ERROR:
 .SECONDEXPANSION:
-.PHONY: all plan meshes operators summary clean
+.PHONY: all plan meshes operators summary solve clean
 
-all: $(OUT)/summary.txt
+all: $(OUT)/solve.txt
 
 # 1. The plan.
 $(OUT)/steps.mk $(OUT)/plan.txt &: $(CASE) $(MESHER)
@@ -121,7 +130,23 @@ $(OUT)/summary.txt: $(OUT)/steps.mk $(MESH_FILES) $(OPERATOR_FILES) $(SUMMARY_SC
 summary: $(OUT)/summary.txt
 	@cat $<
 
-$(MESHER) $(REMAP):
+# 5. The solve. It streams the meshes and operators the plan names (all prerequisites of the
+# summary), so it depends on the summary; out/solve.txt is written last, once the run ended.
+solve: $(OUT)/solve.txt
+
+$(OUT)/solve.txt: $(OUT)/summary.txt $(CASE) $(SOLVER) $(SOLVE_SUMMARY_SCRIPT)
+	@mkdir -p $(OUT)/solve $(OUT)/logs
+	@r=$(OUT)/solve/restart.cwr; resume=""; \
+	if [ -f $$r ] && [ $$r -nt $(CASE) ] && [ $$r -nt $(SOLVER) ] && [ $$r -nt $(OUT)/summary.txt ]; then \
+	    resume="--restart $$r"; echo "solve: resuming from $$r"; \
+	else rm -rf $(OUT)/solve && mkdir -p $(OUT)/solve; fi; \
+	echo "solve: $(SOLVER) $(CASE) --plan $(OUT)/steps.mk ($(or $(THREADS),$(CORES)) threads; log: $(OUT)/logs/solve.log)"; \
+	$(SOLVER) --threads $(or $(THREADS),$(CORES)) $(CASE) --plan $(OUT)/steps.mk -o $(OUT)/solve $$resume \
+	    >$(OUT)/logs/solve.log 2>&1 || { s=$$?; tail -n 5 $(OUT)/logs/solve.log >&2; exit $$s; }
+	@sh $(SOLVE_SUMMARY_SCRIPT) $(OUT) >$(OUT)/.solve.txt.tmp && mv $(OUT)/.solve.txt.tmp $@
+	@cat $@
+
+$(MESHER) $(REMAP) $(SOLVER):
 	@echo "$@ is missing: build first (./setup.sh or cmake --build build)" >&2; exit 1
 
 clean:

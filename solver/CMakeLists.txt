@@ -12,6 +12,7 @@
 #   adaptation/       refinement sensor and the marks it writes for the mesher
 #   session/          what a solve on one mesh sets up: flow levels, multigrid, loads
 #   steady/           the steady driver
+#   unsteady/         the dual-time driver: BDF terms, the case's motion per time level
 cartwheel_stage(NAME solver
   SOURCES
     solver_inputs.cpp
@@ -32,7 +33,12 @@ cartwheel_stage(NAME solver
     output/vtk_solution.cpp
     session/flow_session.cpp
     settings.cpp
-    steady/steady_solver.cpp)
+    steady/steady_solver.cpp
+    unsteady/case_motion.cpp
+    unsteady/premeshed_plan.cpp
+    unsteady/remapped_states.cpp
+    unsteady/unsteady_solver.cpp
+  LIBS cartwheel::remap)
 # std::sqrt without the errno check GCC otherwise emits around every sqrtsd (a compare and a
 # branch to libm for negative inputs; nothing reads errno from maths). The NACA 0012 M 0.8
 # solve on 1 thread, 5 alternated runs: medians 3.375 s -> 3.215 s (5%), identical results.

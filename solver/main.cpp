@@ -5,10 +5,84 @@
 #include "common/core/error.hpp"
 #include "solver/solver_inputs.hpp"
 #include "solver/steady/steady_solver.hpp"
+#include "solver/unsteady/unsteady_solver.hpp"
 
 #include <spdlog/spdlog.h>
 
 #include <filesystem>
+
+namespace {
+
+using namespace cartwheel;
+
+/// True if a component moves relative to the mesh: such a case is solved over its premeshed
+/// step meshes and operators, not on one mesh.
+bool premeshed(const Case& c) {
+    const MotionSettings& m = c.motion;
+    return (m.canards && m.canards->mode != CanardSettings::Mode::fixed) ||
+           (m.pitching && m.pitching->treatment == PitchingSettings::Treatment::relative);
+}
+
+/// Ends an unsteady run: the files written, and the exit status (128 + signal if stopped).
+int finish_unsteady(const UnsteadyReport& report, const std::filesystem::path& folder) {
+    spdlog::info("wrote forces.csv, steps.csv, history.csv and restart.cwr in {}", folder.string());
+    if (report.interrupted) {
+        spdlog::warn("interrupted by {} after step {}; to go on: --restart {}",
+                     StopSignals::signal_name(), report.steps, (folder / "restart.cwr").string());
+        return 128 + StopSignals::signal_number();
+    }
+    return exit_ok;
+}
+
+int run_premeshed(const std::string& case_file, const std::string& plan_file,
+                  const std::string& output_dir, const std::string& restart_file,
+                  int multigrid_levels) {
+    const Case c = load_case(case_file);
+    if (c.time.mode != TimeSettings::Mode::unsteady)
+        throw InputError(case_file + ": --plan is for unsteady cases (a steady run takes --mesh)");
+    const PremeshedPlan plan = read_premeshed_plan(plan_file);
+    auto run = [&]<int Dim>() {
+        UnsteadyOptions<Dim> options;
+        options.output_folder =
+            output_dir.empty() ? c.output.folder : std::filesystem::path(output_dir);
+        if (!restart_file.empty()) options.restart_from = restart_file;
+        options.multigrid_levels = multigrid_levels;
+        options.stop_requested = [] { return StopSignals::requested(); };
+        return finish_unsteady(solve_premeshed<Dim>(c, plan, options), options.output_folder);
+    };
+    return c.info.dimension == 3 ? run.template operator()<3>() : run.template operator()<2>();
+}
+
+template <int Dim> int run_unsteady_on(SolverInputs& inputs, CartesianMesh<Dim>&& mesh,
+                                       const std::string& output_dir,
+                                       const std::string& restart_file, int multigrid_levels) {
+    UnsteadyOptions<Dim> options;
+    options.output_folder =
+        output_dir.empty() ? inputs.c.output.folder : std::filesystem::path(output_dir);
+    if (!restart_file.empty()) options.restart_from = restart_file;
+    options.multigrid_levels = multigrid_levels;
+    options.mesh_id = inputs.mesh_id;
+    options.stop_requested = [] { return StopSignals::requested(); };
+    return finish_unsteady(solve_unsteady<Dim>(inputs.c, mesh, options), options.output_folder);
+}
+
+int run_unsteady(SolverInputs& inputs, const std::string& output_dir,
+                 const std::string& restart_file, int multigrid_levels, const CLI::App& app) {
+    if (app.count("--cycles") > 0 || app.count("--refine-marks") > 0)
+        throw InputError("--cycles and --refine-marks are for steady runs; an unsteady run "
+                         "takes time.inner_cycles per step");
+    if (premeshed(inputs.c))
+        throw InputError(inputs.c.info.file.string() +
+                         ": its components move relative to the mesh, so it runs over its step "
+                         "meshes and operators: give --plan out/steps.mk (make -C the case folder "
+                         "builds them) instead of --mesh");
+    return inputs.mesh3 ? run_unsteady_on<3>(inputs, std::move(*inputs.mesh3), output_dir,
+                                             restart_file, multigrid_levels)
+                        : run_unsteady_on<2>(inputs, std::move(*inputs.mesh2), output_dir,
+                                             restart_file, multigrid_levels);
+}
+
+} // namespace
 
 int main(int argc, char** argv) {
     using namespace cartwheel;
@@ -24,8 +98,19 @@ int main(int argc, char** argv) {
     app.add_option("case", case_file, "Case file (case.toml)")
         ->required()
         ->check(CLI::ExistingFile);
-    app.add_option("--mesh", mesh_file, "Mesh file written by mesher (step 0 for unsteady runs)")
-        ->required()
+    std::string plan_file;
+    // Exactly one of --mesh and --plan (a usage error otherwise).
+    auto* source = app.add_option_group("mesh", "The mesh, or the step plan of a premeshed case");
+    source->require_option(1);
+    source
+        ->add_option("--mesh", mesh_file,
+                     "Mesh file written by mesher (steady runs, and unsteady runs whose "
+                     "components do not move relative to the mesh)")
+        ->check(CLI::ExistingFile);
+    source
+        ->add_option("--plan", plan_file,
+                     "Step plan of a premeshed case (out/steps.mk of `mesher plan`): the run "
+                     "streams the step meshes and operators beside it")
         ->check(CLI::ExistingFile);
     app.add_option("--restart", restart_file, "Resume from this restart file")
         ->check(CLI::ExistingFile);
@@ -65,12 +150,13 @@ int main(int argc, char** argv) {
                  "cores, not captured shocks");
     add_common_options(app, common);
     return run_program("solver", app, argc, argv, common, [&]() -> int {
+        if (!plan_file.empty())
+            return run_premeshed(case_file, plan_file, output_dir, restart_file, multigrid_levels);
         SolverInputs inputs = validate_solver_inputs(case_file, mesh_file);
         spdlog::info("inputs valid: case '{}' ({}D), mesh {}", inputs.c.info.name,
                      inputs.c.info.dimension, mesh_file);
-        if (inputs.c.time.mode != TimeSettings::Mode::steady)
-            throw NotBuiltYet(
-                "unsteady (dual-time) runs are not implemented yet; nothing was written");
+        if (inputs.c.time.mode == TimeSettings::Mode::unsteady)
+            return run_unsteady(inputs, output_dir, restart_file, multigrid_levels, app);
         SteadyOptions options;
         options.output_folder =
             output_dir.empty() ? inputs.c.output.folder : std::filesystem::path(output_dir);

@@ -199,6 +199,17 @@ struct TimeSettings {
     std::int64_t steps = 0;           ///< number of physical time steps
     int inner_cycles = 50;            ///< multigrid cycle cap per physical step
     double inner_residual_drop = 3.0; ///< orders of magnitude per physical step
+    /// The start of each step's pseudo-time iteration: Q^n, or 2 Q^n - Q^{n-1}.
+    enum class Predictor { previous, linear };
+    Predictor predictor = Predictor::previous;
+    /// BDF2 on a step whose mesh changed (premeshed): Q^{n-1} carried by both operators
+    /// (bdf2), or BDF1 there (bdf1).
+    enum class AfterRemap { bdf2, bdf1 };
+    AfterRemap after_remap = AfterRemap::bdf2;
+    /// A run is periodic once every total load coefficient over its last period (revolution,
+    /// pitch cycle) repeats the period before within this (coefficient units).
+    double periodic_tolerance = 1e-3;
+    bool stop_when_periodic = false; ///< end the run once periodic
 };
 
 /// [solver]: the numerical method (docs/case-file.md). Names are checked here; the solver

@@ -22,15 +22,17 @@
 
 namespace cartwheel {
 
-template <int Dim> void write_surface_vtp(const std::filesystem::path& path,
-                                          const Surface<Dim>& surface,
-                                          const std::vector<FacetField>& fields) {
+template <int Dim>
+void write_surface_vtp(const std::filesystem::path& path, const Surface<Dim>& surface,
+                       const std::vector<FacetField>& fields, const PointPlacement* placement) {
     vtkNew<vtkPoints> points;
     points->SetDataTypeToDouble();
     points->SetNumberOfPoints(static_cast<vtkIdType>(surface.vertices.size()));
     for (std::size_t i = 0; i < surface.vertices.size(); ++i) {
-        const auto& p = surface.vertices[i];
-        points->SetPoint(static_cast<vtkIdType>(i), p[0], p[1], Dim == 3 ? p[Dim - 1] : 0.0);
+        const auto& v = surface.vertices[i];
+        std::array<double, 3> p{v[0], v[1], Dim == 3 ? v[Dim - 1] : 0.0};
+        if (placement) p = placement->apply(p);
+        points->SetPoint(static_cast<vtkIdType>(i), p[0], p[1], p[2]);
     }
     vtkNew<vtkCellArray> cells;
     for (const auto& f : surface.facets) {
@@ -86,7 +88,8 @@ template <int Dim> void write_surface_vtp(const std::filesystem::path& path,
 template <int Dim> void write_box_cells_vtu(const std::filesystem::path& path,
                                             const std::vector<std::array<double, Dim>>& lo,
                                             const std::vector<std::array<double, Dim>>& hi,
-                                            std::vector<CellField>& fields) {
+                                            std::vector<CellField>& fields,
+                                            const PointPlacement* placement) {
     if (lo.size() != hi.size()) throw std::invalid_argument("write_box_cells_vtu: lo/hi sizes");
     using Point = std::array<double, 3>;
     struct PointHash {
@@ -104,7 +107,10 @@ template <int Dim> void write_box_cells_vtu(const std::filesystem::path& path,
         index.reserve(lo.size() * 2);
         auto point_id = [&](const Point& p) {
             auto [it, fresh] = index.emplace(p, static_cast<vtkIdType>(index.size()));
-            if (fresh) points->InsertNextPoint(p[0], p[1], p[2]);
+            if (fresh) {
+                const Point q = placement ? placement->apply(p) : p;
+                points->InsertNextPoint(q[0], q[1], q[2]);
+            }
             return it->second;
         };
         grid->Allocate(static_cast<vtkIdType>(lo.size()));
@@ -120,7 +126,15 @@ template <int Dim> void write_box_cells_vtu(const std::filesystem::path& path,
                                                          : lo[c][static_cast<std::size_t>(a)];
                 ids[k] = point_id(p);
             }
-            grid->InsertNextCell(Dim == 3 ? VTK_VOXEL : VTK_PIXEL, corners, ids);
+            if (!placement) {
+                grid->InsertNextCell(Dim == 3 ? VTK_VOXEL : VTK_PIXEL, corners, ids);
+                continue;
+            }
+            // Hexahedron and quad corners run round each face: bit orders 0 1 3 2 (4 5 7 6).
+            constexpr int round[8] = {0, 1, 3, 2, 4, 5, 7, 6};
+            vtkIdType placed[corners];
+            for (int k = 0; k < corners; ++k) placed[k] = ids[round[k]];
+            grid->InsertNextCell(Dim == 3 ? VTK_HEXAHEDRON : VTK_QUAD, corners, placed);
         }
     }
     grid->SetPoints(points);
@@ -149,14 +163,14 @@ template <int Dim> void write_box_cells_vtu(const std::filesystem::path& path,
 template void write_box_cells_vtu<2>(const std::filesystem::path&,
                                      const std::vector<std::array<double, 2>>&,
                                      const std::vector<std::array<double, 2>>&,
-                                     std::vector<CellField>&);
+                                     std::vector<CellField>&, const PointPlacement*);
 template void write_box_cells_vtu<3>(const std::filesystem::path&,
                                      const std::vector<std::array<double, 3>>&,
                                      const std::vector<std::array<double, 3>>&,
-                                     std::vector<CellField>&);
+                                     std::vector<CellField>&, const PointPlacement*);
 template void write_surface_vtp(const std::filesystem::path&, const Surface<2>&,
-                                const std::vector<FacetField>&);
+                                const std::vector<FacetField>&, const PointPlacement*);
 template void write_surface_vtp(const std::filesystem::path&, const Surface<3>&,
-                                const std::vector<FacetField>&);
+                                const std::vector<FacetField>&, const PointPlacement*);
 
 } // namespace cartwheel

@@ -56,20 +56,23 @@ void write_restart(const std::filesystem::path& path, const RestartData<Dim>& da
     writer.add_array("mesh_id", mesh);
     writer.add_bytes("forces_csv", text_bytes(data.forces_csv));
     writer.add_bytes("history_csv", text_bytes(data.history_csv));
+    // The writer refers to the arrays until write(): they must live until then.
+    const std::vector<double> previous = flattened<Dim>(data.previous_state);
+    const std::vector<double> times{data.time, data.previous_time};
     if (!data.previous_state.empty()) {
-        writer.add_array("previous_state", flattened<Dim>(data.previous_state));
-        writer.add_array("times", std::vector<double>{data.time, data.previous_time});
+        writer.add_array("previous_state", previous);
+        writer.add_array("times", times);
         writer.add_bytes("steps_csv", text_bytes(data.steps_csv));
     }
     writer.write(path);
 }
 
-std::int64_t read_restart_cycle(const std::filesystem::path& path, int dimension) {
+RestartHeader read_restart_header(const std::filesystem::path& path, int dimension) {
     ContainerReader reader(path, ContainerKind::restart, dimension);
     const auto cycle = reader.array<std::int64_t>("cycle");
     if (cycle.size() != 1)
         throw InputError(fmt::format("{}: malformed restart (cycle)", path.string()));
-    return cycle.front();
+    return {cycle.front(), reader.has("previous_state")};
 }
 
 template <int Dim> RestartData<Dim> read_restart(const std::filesystem::path& path,

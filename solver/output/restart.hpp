@@ -37,9 +37,13 @@ void write_restart(const std::filesystem::path& path, const RestartData<Dim>& da
 
 /// Reads and checks: kind, dimension, checksums; refuses (InputError, one line) a restart of
 /// another case, of another mesh (content id) or with another cell count.
-/// The cycle (step) a restart file was written at, read without checking it against a mesh (a
-/// premeshed run needs it to know which step's mesh the restart belongs to).
-std::int64_t read_restart_cycle(const std::filesystem::path& path, int dimension);
+/// What a restart file is, read without checking it against a mesh (a premeshed run needs it
+/// to know which step's mesh the restart belongs to).
+struct RestartHeader {
+    std::int64_t cycle = 0; ///< cycles (steady) or physical steps (dual time) done
+    bool dual_time = false; ///< it holds a second time level
+};
+RestartHeader read_restart_header(const std::filesystem::path& path, int dimension);
 template <int Dim> RestartData<Dim> read_restart(const std::filesystem::path& path,
                                                  const std::string& case_name,
                                                  std::uint64_t mesh_id, std::size_t cells);

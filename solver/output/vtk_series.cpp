@@ -14,7 +14,7 @@ namespace cartwheel {
 PvdSeries::PvdSeries(std::filesystem::path path) : m_path(std::move(path)) {}
 
 void PvdSeries::adopt_existing(const std::string& stem, const std::string& extension,
-                               std::int64_t up_to) {
+                               std::int64_t up_to, double time_per_index) {
     std::error_code error;
     const std::filesystem::path folder = m_path.parent_path();
     if (!std::filesystem::is_directory(folder, error)) return;
@@ -34,7 +34,8 @@ void PvdSeries::adopt_existing(const std::string& stem, const std::string& exten
         if (n <= up_to) found.emplace_back(n, name);
     }
     std::sort(found.begin(), found.end());
-    for (const auto& [n, name] : found) m_entries.emplace_back(static_cast<double>(n), name);
+    for (const auto& [n, name] : found)
+        m_entries.emplace_back(static_cast<double>(n) * time_per_index, name);
 }
 
 bool PvdSeries::has(double timestep) const {
@@ -66,11 +67,12 @@ SolutionSnapshots<Dim>::SolutionSnapshots(const OutputSettings& settings,
                                           const CartesianMesh<Dim>& mesh,
                                           const FlowLevel<Dim>& fine, const Gas& gas,
                                           const Primitive<Dim>& freestream,
-                                          std::int64_t resumed_cycle)
+                                          std::int64_t resumed_cycle, double time_per_index)
     : m_volume(!folder.empty() && settings.vtk_volume),
       m_surface(!folder.empty() && settings.vtk_surface), m_every(settings.vtk_every),
-      m_folder(std::move(folder)), m_mesh(mesh), m_fine(fine), m_gas(gas), m_freestream(freestream),
-      m_volume_series(m_folder / "solution.pvd"), m_surface_series(m_folder / "surface.pvd") {
+      m_time_per_index(time_per_index), m_folder(std::move(folder)), m_mesh(mesh), m_fine(fine),
+      m_gas(gas), m_freestream(freestream), m_volume_series(m_folder / "solution.pvd"),
+      m_surface_series(m_folder / "surface.pvd") {
     if (m_surface) {
         if (mesh.wetted_surface.facet_count() == 0 && fine.wall_count() > 0)
             spdlog::warn("the mesh carries no wetted surface (written by an older mesher?): "
@@ -82,8 +84,10 @@ SolutionSnapshots<Dim>::SolutionSnapshots(const OutputSettings& settings,
                          m_facet_cell.size());
     }
     if (resumed_cycle > 0) {
-        if (m_volume) m_volume_series.adopt_existing("solution", ".vtu", resumed_cycle);
-        if (m_surface) m_surface_series.adopt_existing("surface", ".vtp", resumed_cycle);
+        if (m_volume)
+            m_volume_series.adopt_existing("solution", ".vtu", resumed_cycle, time_per_index);
+        if (m_surface)
+            m_surface_series.adopt_existing("surface", ".vtp", resumed_cycle, time_per_index);
     }
 }
 
@@ -94,25 +98,29 @@ template <int Dim> bool SolutionSnapshots<Dim>::due(std::int64_t cycle) const {
 template <int Dim> void SolutionSnapshots<Dim>::write(std::int64_t cycle, bool final,
                                                       const LevelResidual<Dim>& residual,
                                                       const std::vector<Conserved<Dim>>& q,
-                                                      const std::vector<Conserved<Dim>>& r) {
-    write(cycle, final, q, r, m_surface ? wall_pressures(residual, q) : std::vector<double>{});
+                                                      const std::vector<Conserved<Dim>>& r,
+                                                      const PointPlacement* placement) {
+    write(cycle, final, q, r, m_surface ? wall_pressures(residual, q) : std::vector<double>{},
+          placement);
 }
 
 template <int Dim> void SolutionSnapshots<Dim>::write(std::int64_t cycle, bool final,
                                                       const std::vector<Conserved<Dim>>& q,
                                                       const std::vector<Conserved<Dim>>& r,
-                                                      const std::vector<double>& wall_pressure) {
-    const auto timestep = static_cast<double>(cycle);
+                                                      const std::vector<double>& wall_pressure,
+                                                      const PointPlacement* placement) {
+    const double timestep = static_cast<double>(cycle) * m_time_per_index;
     const std::string tag = final ? std::string() : fmt::format("_{:06d}", cycle);
     // The final files join a collection unless the same cycle's numbered snapshot is in it.
     if (m_volume) {
         const std::string name = "solution" + tag + ".vtu";
-        write_solution_vtu(m_folder / name, m_mesh, m_fine, m_gas, m_freestream, q, r);
+        write_solution_vtu(m_folder / name, m_mesh, m_fine, m_gas, m_freestream, q, r, placement);
         if (!final || !m_volume_series.has(timestep)) m_volume_series.add(timestep, name);
     }
     if (m_surface) {
         const std::string name = "surface" + tag + ".vtp";
-        write_surface_cp_vtp(m_folder / name, m_mesh, m_freestream, m_facet_cell, wall_pressure);
+        write_surface_cp_vtp(m_folder / name, m_mesh, m_freestream, m_facet_cell, wall_pressure,
+                             placement);
         if (!final || !m_surface_series.has(timestep)) m_surface_series.add(timestep, name);
     }
 }

@@ -13,6 +13,7 @@
 /// written atomically (temporary file + rename), the collections after their snapshots.
 
 #include "common/casefile/case.hpp"
+#include "common/io/vtk_output.hpp"
 #include "common/mesh/cartesian_mesh.hpp"
 #include "solver/discretization/level_residual.hpp"
 #include "solver/physics/gas.hpp"
@@ -30,8 +31,9 @@ class PvdSeries {
   public:
     explicit PvdSeries(std::filesystem::path path);
     /// Lists the files `<stem>_<N><extension>` already beside the .pvd with N <= up_to (the
-    /// snapshots of the run a restart resumes), in order of N.
-    void adopt_existing(const std::string& stem, const std::string& extension, std::int64_t up_to);
+    /// snapshots of the run a restart resumes), in order of N, at timestep N x time_per_index.
+    void adopt_existing(const std::string& stem, const std::string& extension, std::int64_t up_to,
+                        double time_per_index = 1.0);
     /// Appends `file` (a name in the .pvd's folder) at `timestep` and rewrites the .pvd.
     void add(double timestep, const std::string& file);
     /// True if an entry of this timestep is listed.
@@ -49,26 +51,33 @@ class PvdSeries {
 template <int Dim> class SolutionSnapshots {
   public:
     /// Writes nothing if `folder` is empty. `resumed_cycle` > 0 adopts that run's snapshots.
+    /// The collections' timestep of snapshot N is N x `time_per_index` (1: the cycle of a
+    /// steady run; the physical time step of a dual-time run, so ParaView shows the time).
     SolutionSnapshots(const OutputSettings& settings, std::filesystem::path folder,
                       const CartesianMesh<Dim>& mesh, const FlowLevel<Dim>& fine, const Gas& gas,
-                      const Primitive<Dim>& freestream, std::int64_t resumed_cycle);
+                      const Primitive<Dim>& freestream, std::int64_t resumed_cycle,
+                      double time_per_index = 1.0);
 
     /// True if a numbered snapshot is due after `cycle`.
     bool due(std::int64_t cycle) const;
     /// Writes the snapshot of state `q` after `cycle` (numbered, or the final files if
     /// `final`). `residual` must have just evaluated `q` (its slot fluxes give the wall
     /// pressures); `r` is the residual of `q`.
+    /// `placement`, if given, draws the mesh where the moving domain is (write_solution_vtu).
     void write(std::int64_t cycle, bool final, const LevelResidual<Dim>& residual,
-               const std::vector<Conserved<Dim>>& q, const std::vector<Conserved<Dim>>& r);
+               const std::vector<Conserved<Dim>>& q, const std::vector<Conserved<Dim>>& r,
+               const PointPlacement* placement = nullptr);
     /// The same with the per-cell wall pressures already taken (wall_pressures in
     /// vtk_solution.hpp), so that the solver may free its working memory first.
     void write(std::int64_t cycle, bool final, const std::vector<Conserved<Dim>>& q,
-               const std::vector<Conserved<Dim>>& r, const std::vector<double>& wall_pressure);
+               const std::vector<Conserved<Dim>>& r, const std::vector<double>& wall_pressure,
+               const PointPlacement* placement = nullptr);
 
   private:
     bool m_volume;
     bool m_surface;
     int m_every;
+    double m_time_per_index;
     std::filesystem::path m_folder;
     const CartesianMesh<Dim>& m_mesh;
     const FlowLevel<Dim>& m_fine;

@@ -162,7 +162,7 @@ template <int Dim>
 void write_solution_vtu(const std::filesystem::path& path, const CartesianMesh<Dim>& mesh,
                         const FlowLevel<Dim>& fine, const Gas& gas,
                         const Primitive<Dim>& freestream, const std::vector<Conserved<Dim>>& q,
-                        const std::vector<Conserved<Dim>>& r) {
+                        const std::vector<Conserved<Dim>>& r, const PointPlacement* placement) {
     const std::size_t n = mesh.cell_count();
     if (q.size() != fine.cell_count() || r.size() != fine.cell_count() ||
         (fine.control_volume.empty() ? fine.cell_count() != n : fine.control_volume.size() != n))
@@ -195,8 +195,14 @@ void write_solution_vtu(const std::filesystem::path& path, const CartesianMesh<D
         const Primitive<Dim> w = gas.primitive<Dim>(q[c]);
         const bool physical = w.rho > 0.0 && w.p > 0.0;
         fields[density].values[i] = w.rho;
-        for (int d = 0; d < Dim; ++d)
-            fields[velocity].values[3 * i + static_cast<std::size_t>(d)] = w.u[d];
+        std::array<double, 3> u{0.0, 0.0, 0.0};
+        for (int d = 0; d < Dim; ++d) u[static_cast<std::size_t>(d)] = w.u[d];
+        if (placement) { // turned only: the velocity of the fluid, not of the frame
+            PointPlacement turn = *placement;
+            turn.pivot = {0.0, 0.0, 0.0};
+            u = turn.apply(u);
+        }
+        for (std::size_t d = 0; d < 3; ++d) fields[velocity].values[3 * i + d] = u[d];
         fields[pressure].values[i] = w.p;
         fields[mach].values[i] = physical ? w.u.norm() / gas.sound_speed(w) : nan;
         fields[cp].values[i] = q_inf > 0.0 ? (w.p - freestream.p) / q_inf : 0.0;
@@ -206,14 +212,13 @@ void write_solution_vtu(const std::filesystem::path& path, const CartesianMesh<D
         fields[cut].values[i] = (mesh.flags[i] & cell_cut) ? 1.0 : 0.0;
         fields[residual].values[i] = r[c][0] / fine.volume[c];
     }
-    write_box_cells_vtu<Dim>(path, lo, hi, fields);
+    write_box_cells_vtu<Dim>(path, lo, hi, fields, placement);
 }
 
-template <int Dim> void write_surface_cp_vtp(const std::filesystem::path& path,
-                                             const CartesianMesh<Dim>& mesh,
-                                             const Primitive<Dim>& freestream,
-                                             const std::vector<std::int64_t>& facet_cell,
-                                             const std::vector<double>& wall_pressure) {
+template <int Dim> void
+write_surface_cp_vtp(const std::filesystem::path& path, const CartesianMesh<Dim>& mesh,
+                     const Primitive<Dim>& freestream, const std::vector<std::int64_t>& facet_cell,
+                     const std::vector<double>& wall_pressure, const PointPlacement* placement) {
     if (facet_cell.size() != mesh.wetted_surface.facet_count() ||
         std::any_of(facet_cell.begin(), facet_cell.end(), [&](std::int64_t c) {
             return c >= static_cast<std::int64_t>(wall_pressure.size());
@@ -228,7 +233,7 @@ template <int Dim> void write_surface_cp_vtp(const std::filesystem::path& path,
         cp.values.push_back(q_inf > 0.0 ? (p - freestream.p) / q_inf : 0.0);
         source.values.push_back(static_cast<double>(c));
     }
-    write_surface_vtp(path, mesh.wetted_surface, {cp, pressure, source});
+    write_surface_vtp(path, mesh.wetted_surface, {cp, pressure, source}, placement);
 }
 
 template std::vector<double> wall_pressures(const LevelResidual<2>&,
@@ -239,17 +244,17 @@ template std::vector<std::int64_t> facet_cells(const CartesianMesh<2>&, const Fl
 template std::vector<std::int64_t> facet_cells(const CartesianMesh<3>&, const FlowLevel<3>&);
 template void write_solution_vtu(const std::filesystem::path&, const CartesianMesh<2>&,
                                  const FlowLevel<2>&, const Gas&, const Primitive<2>&,
-                                 const std::vector<Conserved<2>>&,
-                                 const std::vector<Conserved<2>>&);
+                                 const std::vector<Conserved<2>>&, const std::vector<Conserved<2>>&,
+                                 const PointPlacement*);
 template void write_solution_vtu(const std::filesystem::path&, const CartesianMesh<3>&,
                                  const FlowLevel<3>&, const Gas&, const Primitive<3>&,
-                                 const std::vector<Conserved<3>>&,
-                                 const std::vector<Conserved<3>>&);
+                                 const std::vector<Conserved<3>>&, const std::vector<Conserved<3>>&,
+                                 const PointPlacement*);
 template void write_surface_cp_vtp(const std::filesystem::path&, const CartesianMesh<2>&,
                                    const Primitive<2>&, const std::vector<std::int64_t>&,
-                                   const std::vector<double>&);
+                                   const std::vector<double>&, const PointPlacement*);
 template void write_surface_cp_vtp(const std::filesystem::path&, const CartesianMesh<3>&,
                                    const Primitive<3>&, const std::vector<std::int64_t>&,
-                                   const std::vector<double>&);
+                                   const std::vector<double>&, const PointPlacement*);
 
 } // namespace cartwheel

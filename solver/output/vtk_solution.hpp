@@ -25,6 +25,7 @@
 ///   axes): the fluid side, or the neighbour to which the mesher gave the wall of a zero-volume
 ///   sliver.
 
+#include "common/io/vtk_output.hpp"
 #include "common/mesh/cartesian_mesh.hpp"
 #include "solver/discretization/level_residual.hpp"
 #include "solver/mesh/flow_level.hpp"
@@ -51,22 +52,26 @@ std::vector<std::int64_t> facet_cells(const CartesianMesh<Dim>& mesh, const Flow
 /// a mesh cell merged into a neighbour's volume shows that volume's values) with cell arrays
 /// density, velocity (3 components), pressure, mach, cp, entropy_error, level, region, cut
 /// (1 for cut cells), residual (density residual of `r` divided by the volume). Atomic;
-/// throws InputError if the file cannot be written.
+/// throws InputError if the file cannot be written. With `placement` (a moving domain drawn in
+/// the inertial frame) the cells are placed by it and the velocity turned by its rotation.
 template <int Dim>
 void write_solution_vtu(const std::filesystem::path& path, const CartesianMesh<Dim>& mesh,
                         const FlowLevel<Dim>& fine, const Gas& gas,
                         const Primitive<Dim>& freestream, const std::vector<Conserved<Dim>>& q,
-                        const std::vector<Conserved<Dim>>& r);
+                        const std::vector<Conserved<Dim>>& r,
+                        const PointPlacement* placement = nullptr);
 
 /// Writes the wetted surface of `mesh` as a .vtp with cell arrays cp, pressure, cell (the
 /// control volume each facet took its pressure from, -1 if none: those facets get p_inf) and
 /// the component index and tag. `facet_cell` is facet_cells(mesh, fine) (fixed for a mesh:
 /// computed once for a series of snapshots), `wall_pressure` per control volume
-/// (wall_pressures). Atomic; throws InputError if the file cannot be written.
+/// (wall_pressures). Atomic; throws InputError if the file cannot be written. `placement`
+/// places the points (see write_solution_vtu).
 template <int Dim> void write_surface_cp_vtp(const std::filesystem::path& path,
                                              const CartesianMesh<Dim>& mesh,
                                              const Primitive<Dim>& freestream,
                                              const std::vector<std::int64_t>& facet_cell,
-                                             const std::vector<double>& wall_pressure);
+                                             const std::vector<double>& wall_pressure,
+                                             const PointPlacement* placement = nullptr);
 
 } // namespace cartwheel

@@ -21,3 +21,9 @@ cartwheel_add_test(NAME test_pipeline_revolution
                    SOURCES test_pipeline_revolution.cpp
                    LABELS slow TIMEOUT 5400 LIBRARIES cartwheel::casefile cartwheel_pipeline_harness)
 add_dependencies(test_pipeline_revolution mesher remap)
+
+# The premeshed pipeline run to its end (plan, meshes, operators, the dual-time solve) on the
+# coarse RM-1 dither case, three revolutions; then bad premeshed input. About 4 min on 2 cores.
+cartwheel_add_test(NAME test_pipeline_solve SOURCES test_pipeline_solve.cpp
+                   LABELS unit TIMEOUT 1800 LIBRARIES cartwheel_pipeline_harness)
+add_dependencies(test_pipeline_solve mesher remap solver)

@@ -65,7 +65,7 @@ fs::path source_dir() { return test_data_dir().parent_path().parent_path(); }
 fs::path copy_case(const std::string& name, const std::string& scratch) {
     const fs::path root = scratch_dir(scratch) / "cases";
     fs::create_directories(root);
-    for (const char* f : {"pipeline.mk", "pipeline-summary.sh"})
+    for (const char* f : {"pipeline.mk", "pipeline-summary.sh", "solve-summary.sh"})
         fs::copy_file(source_dir() / "cases" / f, root / f);
     fs::copy(source_dir() / "cases" / name, root / name, fs::copy_options::recursive);
     fs::remove_all(root / name / "out"); // a developer's own run of the case, if any

@@ -84,7 +84,7 @@ TEST(Pipeline, CoarseRm1BuildsRerunsRebuildsAndSurvivesAKill) {
     const std::string remap = "REMAP=" + write_stand_in_remap(dir.parent_path()).string();
 
     // 1. The first run builds everything and prints its progress and summary.
-    const Shell first = sh(make_in(dir, "-j2 " + remap));
+    const Shell first = sh(make_in(dir, "-j2 out/summary.txt " + remap));
     ASSERT_EQ(first.status, 0) << first.out;
     const std::size_t meshes = make_words(dir / "out/steps.mk", "PLAN_MESHES").size();
     const std::size_t operators = make_words(dir / "out/steps.mk", "PLAN_OPERATORS").size();
@@ -99,24 +99,24 @@ TEST(Pipeline, CoarseRm1BuildsRerunsRebuildsAndSurvivesAKill) {
     const std::vector<fs::path> files = expect_products_whole<3>(dir);
 
     // 2. A rerun with nothing changed does nothing.
-    EXPECT_EQ(sh(make_in(dir, "-q " + remap)).status, 0);
-    EXPECT_THAT(sh(make_in(dir, remap)).out, HasSubstr("Nothing to be done"));
+    EXPECT_EQ(sh(make_in(dir, "-q out/summary.txt " + remap)).status, 0);
+    EXPECT_THAT(sh(make_in(dir, "out/summary.txt " + remap)).out, HasSubstr("is up to date"));
 
     // 3. Touching the case file rebuilds the plan, every mesh and every operator.
     fs::last_write_time(dir / "case.toml", fs::file_time_type::clock::now());
     const auto touched = mtime(dir / "case.toml");
-    EXPECT_NE(sh(make_in(dir, "-q " + remap)).status, 0);
-    const Shell again = sh(make_in(dir, "-j2 " + remap));
+    EXPECT_NE(sh(make_in(dir, "-q out/summary.txt " + remap)).status, 0);
+    const Shell again = sh(make_in(dir, "-j2 out/summary.txt " + remap));
     ASSERT_EQ(again.status, 0) << again.out;
     for (const fs::path& p : files) EXPECT_GT(mtime(p), touched) << p;
     for (const std::string& k : make_words(dir / "out/steps.mk", "PLAN_OPERATORS"))
         EXPECT_GT(mtime(dir / "out/operators" / (k + ".cwo")), touched) << k;
-    EXPECT_EQ(sh(make_in(dir, "-q " + remap)).status, 0);
+    EXPECT_EQ(sh(make_in(dir, "-q out/summary.txt " + remap)).status, 0);
 
     // 4. Kill make and its children mid-run, then rerun: every file whole, nothing left to do.
     fs::last_write_time(dir / "case.toml", fs::file_time_type::clock::now());
     const auto restarted = mtime(dir / "case.toml");
-    const pid_t group = start_group(make_in(dir, "-j2 " + remap));
+    const pid_t group = start_group(make_in(dir, "-j2 out/summary.txt " + remap));
     std::size_t rebuilt = 0;
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
     while (std::chrono::steady_clock::now() < deadline) {
@@ -140,11 +140,11 @@ TEST(Pipeline, CoarseRm1BuildsRerunsRebuildsAndSurvivesAKill) {
         if (fs::exists(p)) {
             EXPECT_NO_THROW(read_step_mesh<3>(p)) << p;
         }
-    const Shell rerun = sh(make_in(dir, "-j2 " + remap));
+    const Shell rerun = sh(make_in(dir, "-j2 out/summary.txt " + remap));
     ASSERT_EQ(rerun.status, 0) << rerun.out;
     expect_products_whole<3>(dir);
     for (const fs::path& p : files) EXPECT_GT(mtime(p), restarted) << p;
-    EXPECT_EQ(sh(make_in(dir, "-q " + remap)).status, 0);
+    EXPECT_EQ(sh(make_in(dir, "-q out/summary.txt " + remap)).status, 0);
 }
 
 TEST(Pipeline, ThreadsTimesJobsStayWithinTheCores) {
@@ -221,7 +221,7 @@ TEST(Pipeline, Schedule1PlanCountsTheDistinctDeflections) {
 
 TEST(Pipeline, AgardCt5MeshesAndRemapsOnePeriod) {
     const fs::path dir = copy_case("agard-ct5", "pipeline_agard_ct5");
-    const Shell r = sh(make_in(dir, "-j2"));
+    const Shell r = sh(make_in(dir, "-j2 out/summary.txt"));
     ASSERT_EQ(r.status, 0) << r.out;
     EXPECT_EQ(make_words(dir / "out/steps.mk", "PLAN_STEPS"), std::vector<std::string>{"72"});
     EXPECT_EQ(make_words(dir / "out/steps.mk", "PLAN_PERIODIC"), std::vector<std::string>{"yes"});
@@ -245,7 +245,7 @@ TEST(Pipeline, AgardCt5MeshesAndRemapsOnePeriod) {
     // With the method paper's swept-cell approximation the operators are rebuilt (only they)
     // and the summary reports their conservation defect, which is not round-off.
     const auto mesh_time = mtime(meshes.front());
-    const Shell paper = sh(make_in(dir, "-j2 SWEPT=paper"));
+    const Shell paper = sh(make_in(dir, "-j2 out/summary.txt SWEPT=paper"));
     ASSERT_EQ(paper.status, 0) << paper.out;
     EXPECT_EQ(mtime(meshes.front()), mesh_time);
     EXPECT_THAT(paper.out, HasSubstr("(paper swept cells)"));
@@ -302,10 +302,10 @@ TEST(Pipeline, RealRemapBuildsEveryOperator) {
     if (probe.status == 3)
         GTEST_SKIP() << "remap is not built yet (it exits 3: " << probe.out << ")";
     ASSERT_EQ(probe.status, 0) << probe.out;
-    const Shell all = sh(make_in(dir, "-j2"));
+    const Shell all = sh(make_in(dir, "-j2 out/summary.txt"));
     ASSERT_EQ(all.status, 0) << all.out;
     expect_products_whole<3>(dir);
-    EXPECT_EQ(sh(make_in(dir, "-q")).status, 0);
+    EXPECT_EQ(sh(make_in(dir, "-q out/summary.txt")).status, 0);
 
     // Every operator of the revolution, the wrap-around pair included, keeps the totals of a
     // non-uniform state to round-off (default, conservative swept-cell treatment), and is

@@ -24,7 +24,7 @@ using namespace cartwheel::test;
 TEST(PipelineRevolution, Rm1Schedule1OneDegreeStepsConserveOverAFullRevolution) {
     const fs::path dir = copy_case("rm1-dither", "pipeline_revolution_rm1");
     const auto t0 = std::chrono::steady_clock::now();
-    const Shell r = sh(make_in(dir, "-j2"));
+    const Shell r = sh(make_in(dir, "-j2 out/summary.txt"));
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     ASSERT_EQ(r.status, 0) << r.out;

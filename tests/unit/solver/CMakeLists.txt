@@ -37,3 +37,7 @@ cartwheel_add_test(NAME test_cell_blocks SOURCES test_cell_blocks.cpp LABELS uni
 # solution-adaptive refinement: the marks file, the vorticity sensor, the mesher refining marks
 cartwheel_add_test(NAME test_adaptation SOURCES test_adaptation.cpp LABELS unit verification
                    LIBRARIES cartwheel::solver cartwheel::mesher)
+# the dual-time solver: BDF terms, the geometric conservation law of moving domains, temporal
+# order on a convected vortex, restarts (solver/unsteady, solver/motion)
+cartwheel_add_test(NAME test_unsteady SOURCES test_unsteady.cpp LABELS verification
+                   LIBRARIES cartwheel::solver cartwheel::mesher TIMEOUT 900)

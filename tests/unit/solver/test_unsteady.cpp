@@ -1,0 +1,459 @@
+// Verification of the dual-time solver: the BDF formulas, the geometric conservation law of
+// rigidly moving domains (uniform flow stays uniform to round-off while the mesh rolls or
+// pitches), temporal order on a convected isentropic vortex, restarts.
+#include "common/core/error.hpp"
+#include "mesher/build_mesh.hpp"
+#include "solver/mesh/flow_levels.hpp"
+#include "solver/motion/face_motion.hpp"
+#include "solver/steady/steady_solver.hpp"
+#include "solver/unsteady/bdf.hpp"
+#include "solver/unsteady/case_motion.hpp"
+#include "solver/unsteady/unsteady_solver.hpp"
+#include "tests/support/fpe.hpp"
+#include "tests/support/validation_table.hpp"
+#include "tests/unit/solver/solver_case.hpp"
+
+#include <gtest/gtest.h>
+
+#include <iostream>
+
+#include <cmath>
+#include <fstream>
+#include <iterator>
+#include <numbers>
+#include <set>
+
+namespace cartwheel {
+namespace {
+
+using test::solver_case;
+
+test::ValidationTable& table() {
+    static test::ValidationTable rows("test_unsteady");
+    return rows;
+}
+
+TEST(Bdf, VariableStepBdf2IsExactForQuadraticsAndBdf1ForLines) {
+    auto f = [](double t) { return 3.0 - 2.0 * t + 0.7 * t * t; };
+    auto df = [](double t) { return -2.0 + 1.4 * t; };
+    for (double r : {0.5, 1.0, 2.0}) {
+        const double t0 = 0.3, dt_prev = 0.2, dt = r * dt_prev;
+        const double t1 = t0 + dt_prev, t2 = t1 + dt;
+        const BdfCoefficients c = bdf_coefficients(2, dt, dt_prev);
+        EXPECT_NEAR(c.a0 * f(t2) + c.a1 * f(t1) + c.a2 * f(t0), df(t2), 1e-12) << r;
+        EXPECT_NEAR(c.a0 + c.a1 + c.a2, 0.0, 1e-12);
+    }
+    const BdfCoefficients e = bdf_coefficients(2, 0.1, 0.0); // no earlier level: BDF1
+    EXPECT_DOUBLE_EQ(e.a0, 10.0);
+    EXPECT_DOUBLE_EQ(e.a1, -10.0);
+    EXPECT_EQ(e.a2, 0.0);
+}
+
+/// A body-less box refined in a region (refinement jumps), moving per `motion` (TOML).
+template <int Dim>
+Case moving_box_case(const std::string& name, const std::string& motion, const std::string& time) {
+    const std::string geometry3 = R"(
+[case]
+name = ")" + name + R"("
+dimension = 3
+[geometry]
+max_level = 5
+[[geometry.part]]
+shape = "sphere"
+radius = 0.1
+[domain]
+lo = [-1.0, -1.0, -1.0]
+hi = [1.0, 1.0, 1.0]
+root_cells = [1, 1, 1]
+base_level = 3
+[[refine]]
+kind = "box"
+lo = [-0.3, -0.2, -0.45]
+hi = [0.25, 0.35, 0.1]
+level = 5
+[freestream]
+mach = 0.7
+alpha_deg = 20.0
+beta_deg = -10.0
+temperature_k = 288.15
+[reference]
+length = 1.0
+length_m = 0.1
+area = 1.0
+moment_centre = [0.0, 0.0, 0.0]
+)";
+    const std::string geometry2 = R"(
+[case]
+name = ")" + name + R"("
+dimension = 2
+[geometry]
+max_level = 6
+[[geometry.part]]
+shape = "circle"
+radius = 0.1
+[domain]
+lo = [-1.0, -1.0]
+hi = [1.0, 1.0]
+root_cells = [1, 1]
+base_level = 3
+[[refine]]
+kind = "box"
+lo = [-0.3, -0.45]
+hi = [0.25, 0.1]
+level = 6
+[freestream]
+mach = 0.6
+alpha_deg = 30.0
+temperature_k = 288.15
+[reference]
+length = 1.0
+length_m = 0.1
+moment_centre = [0.0, 0.0]
+)";
+    return solver_case("unsteady_" + name, (Dim == 3 ? geometry3 : geometry2) + motion + time);
+}
+
+template <int Dim> CartesianMesh<Dim> body_less_mesh(const Case& c) {
+    MeshOptions options;
+    options.multigrid_levels = 4;
+    MeshSummary summary;
+    CartesianMesh<Dim> mesh = build_cut_cell_mesh<Dim>(c, Surface<Dim>{}, options, summary);
+    mesh.case_name = c.info.name;
+    return mesh;
+}
+
+const std::string roll_motion = R"(
+[motion.roll]
+frequency_hz = 400.0
+)";
+const std::string pitch_motion = R"(
+[motion.pitching]
+mean_deg = 5.0
+amplitude_deg = 20.0
+reduced_frequency = 0.5
+pitch_point = [0.3, -0.2]
+)";
+
+/// Every level of a rolling (3D) or pitching (2D) box sweeps no net volume per cell, and a
+/// fine face's rate is the exact omega x (x - p) . A at its centroid.
+template <int Dim> void expect_swept_volumes_balance(const Case& c) {
+    const CartesianMesh<Dim> mesh = body_less_mesh<Dim>(c);
+    const auto levels = make_flow_levels(mesh, 0, 0.0);
+    ASSERT_GE(levels.size(), 3u);
+    const CaseMotion<Dim> motion(c, mesh.components);
+    const MotionState<Dim> state = motion.at(1.3);
+    ASSERT_FALSE(state.domain.at_rest());
+    for (std::size_t k = 0; k < levels.size(); ++k) {
+        const FaceMotion<Dim> fm = face_motion_of(levels[k], state.domain);
+        EXPECT_LT(worst_swept_volume_balance(levels[k], fm), 1e-13) << "level " << k;
+    }
+    double worst = 0.0, scale = 0.0;
+    const FaceMotion<Dim> fm = face_motion_of(levels[0], state.domain);
+    for (std::size_t f = 0; f < levels[0].face_count(); ++f) {
+        const double exact =
+            state.domain.velocity(levels[0].face_centroid[f]).dot(levels[0].face_area[f]);
+        worst = std::max(worst, std::abs(fm.face[f] - exact));
+        scale = std::max(scale, std::abs(exact));
+    }
+    EXPECT_LT(worst, 1e-14 * scale);
+}
+
+TEST(FaceMotion, RollingBoxSweepsNoNetVolumeOnAnyLevel) {
+    expect_swept_volumes_balance<3>(moving_box_case<3>(
+        "gcl-roll", roll_motion,
+        "[time]\nmode = \"unsteady\"\nsteps_per_revolution = 36\nrevolutions = 1\n"));
+}
+TEST(FaceMotion, PitchingBoxSweepsNoNetVolumeOnAnyLevel) {
+    expect_swept_volumes_balance<2>(moving_box_case<2>(
+        "gcl-pitch", pitch_motion,
+        "[time]\nmode = \"unsteady\"\nsteps_per_cycle = 36\noscillations = 1\n"));
+}
+
+/// Uniform flow in a box that rolls (3D) or pitches (2D) through 36 steps of a large angle stays
+/// the freestream in the inertial frame to round-off.
+template <int Dim> void expect_uniform_flow_kept(const Case& c, const std::string& what) {
+    const CartesianMesh<Dim> mesh = body_less_mesh<Dim>(c);
+    std::vector<Conserved<Dim>> q;
+    UnsteadyOptions<Dim> options;
+    const UnsteadyReport report = solve_unsteady<Dim>(c, mesh, options, &q);
+    ASSERT_EQ(report.steps, 36);
+    const Gas gas{c.freestream.gamma};
+    const Conserved<Dim> free = gas.conserved<Dim>(freestream_state<Dim>(
+        gas, c.freestream.mach, c.freestream.direction(Dim).template head<Dim>()));
+    double worst = 0.0;
+    for (const auto& cell : q) worst = std::max(worst, (cell - free).cwiseAbs().maxCoeff());
+    EXPECT_TRUE(
+        table().record(c.info.name, what + ": max |Q - Q_inf| after 36 steps", 0.0, worst, 1e-12))
+        << worst;
+}
+
+TEST(DualTime, UniformFlowStaysUniformInARollingDomain) {
+    // 10 deg of roll a step at 400 Hz (the faces move at up to 0.5 a_inf).
+    expect_uniform_flow_kept<3>(
+        moving_box_case<3>("uniform-roll", roll_motion,
+                           "[time]\nmode = \"unsteady\"\nscheme = \"bdf2\"\nsteps_per_revolution = "
+                           "36\nrevolutions = 1\ninner_cycles = 20\n"),
+        "rolling 10 deg a step, BDF2");
+}
+TEST(DualTime, UniformFlowStaysUniformInAPitchingDomain) {
+    expect_uniform_flow_kept<2>(
+        moving_box_case<2>("uniform-pitch", pitch_motion,
+                           "[time]\nmode = \"unsteady\"\nscheme = \"bdf2\"\nsteps_per_cycle = "
+                           "36\noscillations = 1\ninner_cycles = 20\n"),
+        "pitching 20 deg, BDF2");
+}
+
+/// The isentropic vortex (exact solution of the Euler equations: convected unchanged by the
+/// freestream): tangential speed (eps / 2 pi) r exp((1 - r^2) / 2) about `centre`, a^2 =
+/// 1 - (gamma - 1) (eps / 2 pi)^2 exp(1 - r^2) / 2, isentropic (p = rho^gamma / gamma), in the
+/// solver's units (rho_inf = 1, a_inf = 1).
+Conserved<2> vortex_state(const Vec2& x, const Vec2& centre, const Vec2& u_inf, double eps) {
+    const double gamma = 1.4;
+    const Vec2 d = x - centre;
+    const double r2 = d.squaredNorm();
+    const double k = eps / (2.0 * std::numbers::pi);
+    const double a2 = 1.0 - 0.5 * (gamma - 1.0) * k * k * std::exp(1.0 - r2);
+    Primitive<2> w;
+    w.rho = std::pow(a2, 1.0 / (gamma - 1.0));
+    w.p = w.rho * a2 / gamma;
+    w.u = u_inf + k * std::exp(0.5 * (1.0 - r2)) * Vec2(-d.y(), d.x());
+    return Gas{gamma}.conserved<2>(w);
+}
+
+/// The vortex convected at M 0.5 for 2 time units (one core radius) across a refinement jump
+/// (levels 6 and 7), `steps` steps of `scheme`, second order in space without a limiter.
+std::vector<Conserved<2>> convected_vortex(const std::string& scheme, int steps) {
+    const double mach = 0.5;
+    const double duration_nd = 2.0 * mach; // t V_inf / L_ref with L_ref = 1: 2 a_inf-units
+    const std::string name = "vortex-" + scheme + "-" + std::to_string(steps);
+    const Case c = solver_case("unsteady_" + name, R"(
+[case]
+name = ")" + name + R"("
+dimension = 2
+[geometry]
+max_level = 7
+[[geometry.part]]
+shape = "circle"
+radius = 0.1
+[domain]
+lo = [-6.0, -6.0]
+hi = [6.0, 6.0]
+root_cells = [1, 1]
+base_level = 6
+[[refine]]
+kind = "box"
+lo = [0.4, -2.5]
+hi = [3.0, 2.5]
+level = 7
+[freestream]
+mach = 0.5
+alpha_deg = 10.0
+[reference]
+length = 1.0
+moment_centre = [0.0, 0.0]
+[solver]
+limiter = "none"
+[time]
+mode = "unsteady"
+scheme = ")" + scheme + R"("
+dt_nd = )" + std::to_string(duration_nd / steps) + R"(
+steps = )" + std::to_string(steps) + R"(
+inner_cycles = 400
+inner_residual_drop = 9.0
+)");
+    const CartesianMesh<2> mesh = body_less_mesh<2>(c);
+    UnsteadyOptions<2> options;
+    options.initial_state = [&](const Vec2& x) {
+        const double alpha = 10.0 * std::numbers::pi / 180.0;
+        return vortex_state(x, Vec2::Zero(), mach * Vec2(std::cos(alpha), std::sin(alpha)), 5.0);
+    };
+    std::vector<Conserved<2>> q;
+    const UnsteadyReport report = solve_unsteady<2>(c, mesh, options, &q);
+    EXPECT_EQ(report.steps, steps);
+    for (const auto& s : report.step_reports)
+        EXPECT_TRUE(s.converged) << name << " step " << s.step;
+    return q;
+}
+
+/// L2 distance between two solutions on one mesh, density only, cell-count weighted.
+double density_distance(const std::vector<Conserved<2>>& a, const std::vector<Conserved<2>>& b) {
+    double sum = 0.0;
+    for (std::size_t i = 0; i < a.size(); ++i) sum += (a[i][0] - b[i][0]) * (a[i][0] - b[i][0]);
+    return std::sqrt(sum / static_cast<double>(a.size()));
+}
+
+/// Temporal order on a fixed mesh: the solutions with 8, 16, 32 and 64 steps; the differences
+/// of successive ones fall by 2^p (the spatial error is the same in all and cancels).
+void expect_temporal_order(const std::string& scheme, double expected, double tolerance) {
+    std::vector<std::vector<Conserved<2>>> q;
+    for (int steps : {8, 16, 32, 64}) q.push_back(convected_vortex(scheme, steps));
+    const double e1 = density_distance(q[0], q[1]), e2 = density_distance(q[1], q[2]),
+                 e3 = density_distance(q[2], q[3]);
+    const double p1 = std::log2(e1 / e2), p2 = std::log2(e2 / e3);
+    std::cout << scheme << ": differences " << e1 << " " << e2 << " " << e3 << ", orders " << p1
+              << " " << p2 << "\n";
+    EXPECT_TRUE(table().record("isentropic vortex " + scheme,
+                               "observed order, 16/32 -> 32/64 steps", expected, p2, tolerance))
+        << p1 << " " << p2;
+    table().record("isentropic vortex " + scheme, "observed order, 8/16 -> 16/32 steps", expected,
+                   p1, 1e9);
+}
+
+/// A circle (radius 0.5, wall cells of 1/32) at M 0.3 in a 32-wide square, the whole domain
+/// pitching about the circle's centre by 10 deg at k = 0.5: the flow about a body turning about its
+/// own axis of symmetry is the steady one, whatever the rate, if the moving faces are right.
+Case pitching_circle_case(const std::string& name, const std::string& time) {
+    return solver_case("unsteady_" + name, R"(
+[case]
+name = ")" + name + R"("
+dimension = 2
+[geometry]
+max_level = 10
+[[geometry.part]]
+shape = "circle"
+radius = 0.5
+segments = 1024
+[domain]
+lo = [-16.0, -16.0]
+hi = [16.0, 16.0]
+root_cells = [1, 1]
+base_level = 4
+[[refine]]
+kind = "box"
+lo = [-1.0, -1.0]
+hi = [1.0, 1.0]
+level = 8
+[freestream]
+mach = 0.3
+alpha_deg = 5.0
+temperature_k = 288.15
+[reference]
+length = 1.0
+length_m = 1.0
+moment_centre = [0.0, 0.0]
+[motion.pitching]
+amplitude_deg = 10.0
+reduced_frequency = 0.5
+pitch_point = [0.0, 0.0]
+[time]
+mode = "unsteady"
+)" + time);
+}
+
+TEST(DualTime, ResumingFromARestartReproducesTheUninterruptedRunBitwise) {
+    const Case c = pitching_circle_case("circle-restart",
+                                        "steps_per_cycle = 36\nsteps = 6\ninner_cycles = 15\n");
+    const CartesianMesh<2> mesh = test::mesh_of<2>(c);
+    const auto folder = test::scratch_dir("unsteady_restart");
+    UnsteadyOptions<2> whole;
+    whole.output_folder = folder / "whole";
+    std::vector<Conserved<2>> q_whole, q_resumed;
+    solve_unsteady<2>(c, mesh, whole, &q_whole);
+
+    UnsteadyOptions<2> first = whole;
+    first.output_folder = folder / "split";
+    first.max_steps = 3;
+    solve_unsteady<2>(c, mesh, first, nullptr);
+    UnsteadyOptions<2> second = first;
+    second.max_steps = -1;
+    second.restart_from = folder / "split" / "restart.cwr";
+    const UnsteadyReport resumed = solve_unsteady<2>(c, mesh, second, &q_resumed);
+    EXPECT_EQ(resumed.steps, 6);
+    EXPECT_EQ(resumed.step_reports.size(), 3u);
+    ASSERT_EQ(q_whole.size(), q_resumed.size());
+    for (std::size_t i = 0; i < q_whole.size(); ++i) ASSERT_EQ(q_whole[i], q_resumed[i]) << i;
+    auto read = [](const std::filesystem::path& p) {
+        std::ifstream in(p);
+        return std::string(std::istreambuf_iterator<char>(in), {});
+    };
+    EXPECT_EQ(read(folder / "whole" / "forces.csv"), read(folder / "split" / "forces.csv"));
+    EXPECT_EQ(read(folder / "whole" / "history.csv"), read(folder / "split" / "history.csv"));
+    // Another mesh's restart is refused.
+    UnsteadyOptions<2> wrong = second;
+    wrong.mesh_id = 42;
+    EXPECT_THROW(solve_unsteady<2>(c, mesh, wrong, nullptr), InputError);
+}
+
+/// The steady circle of pitching_circle_case at incidence `alpha_deg`.
+Case steady_circle_case(double alpha_deg) {
+    return test::solver_case("unsteady_circle-steady", R"(
+[case]
+name = "circle-pitching"
+dimension = 2
+[geometry]
+max_level = 10
+[[geometry.part]]
+shape = "circle"
+radius = 0.5
+segments = 1024
+[domain]
+lo = [-16.0, -16.0]
+hi = [16.0, 16.0]
+root_cells = [1, 1]
+base_level = 4
+[[refine]]
+kind = "box"
+lo = [-1.0, -1.0]
+hi = [1.0, 1.0]
+level = 8
+[freestream]
+mach = 0.3
+alpha_deg = )" + std::to_string(alpha_deg) + R"(
+[reference]
+length = 1.0
+moment_centre = [0.0, 0.0]
+[time]
+cycles = 400
+residual_drop = 8.0
+)");
+}
+
+TEST(DualTime, ACirclePitchingAboutItsCentreKeepsItsSteadyLoads) {
+    // Half a cycle of 10 deg at k = 0.5 in 12 steps, from the steady flow at 5 deg. In the
+    // inertial frame the exact flow stays the steady one; the discrete one follows the steady
+    // solutions of the mesh turned to the same incidence (the Cartesian mesh's own spurious
+    // loads depend on how the flow meets it). Measured: 0.049 with 12 steps, 0.040 with 24;
+    // without the moving faces 0.62 (the turning freestream's added-mass forces). What remains
+    // does not fall like BDF2's error: it is the lag of the wake of entropy error the coarse
+    // wall (cells of 1/32 diameter) sheds (steady CD 0.035 where the exact one is 0), which
+    // the flow must carry away as the incidence turns.
+    const Case c =
+        pitching_circle_case("circle-pitching", "steps_per_cycle = 24\noscillations = 0.5\n"
+                                                "inner_cycles = 100\ninner_residual_drop = 5.0\n");
+    const CartesianMesh<2> mesh = test::mesh_of<2>(c);
+    const auto folder = test::scratch_dir("unsteady_circle");
+    SteadyOptions s;
+    s.output_folder = folder / "steady";
+    solve_steady<2>(steady_circle_case(5.0), mesh, s, nullptr);
+    UnsteadyOptions<2> u;
+    u.output_folder = folder / "pitching";
+    u.restart_from = folder / "steady" / "restart.cwr";
+    const UnsteadyReport ur = solve_unsteady<2>(c, mesh, u, nullptr);
+    ASSERT_EQ(ur.coefficients.size(), 12u);
+    double worst = 0.0, spread = 0.0;
+    for (std::size_t step : {4u, 8u, 12u}) {
+        const double alpha =
+            5.0 + 10.0 * std::sin(std::numbers::pi * static_cast<double>(step) / 12.0);
+        const SteadyReport sr =
+            solve_steady<2>(steady_circle_case(alpha), mesh, SteadyOptions{}, nullptr);
+        const auto& row = ur.coefficients[step - 1];
+        for (std::size_t k : {3u, 4u}) { // CL, CD: wind axes, the inertial frame
+            worst = std::max(worst, std::abs(row[k] - sr.coefficients[k]));
+            spread = std::max(spread, std::abs(row[k] - ur.coefficients[0][k]));
+        }
+    }
+    EXPECT_TRUE(table().record(c.info.name,
+                               "max |CL, CD - steady at the same incidence|, k 0.5, 10 deg", 0.0,
+                               worst, 0.06))
+        << worst << " (the loads themselves move by " << spread << ")";
+}
+
+TEST(DualTime, Bdf2IsSecondOrderInTimeOnAConvectedVortex) {
+    expect_temporal_order("bdf2", 2.0, 0.2);
+}
+TEST(DualTime, Bdf1IsFirstOrderInTimeOnAConvectedVortex) {
+    expect_temporal_order("bdf1", 1.0, 0.15);
+}
+
+} // namespace
+} // namespace cartwheel
