@@ -2,8 +2,10 @@
 # cartwheel set-up, the first README command:
 #   1. installs every dependency with apt-get (Debian 12; as root, or with sudo),
 #   2. configures and builds (Release) into build/,
-#   3. runs the main job: `make -C cases/quickstart` (for now: generate and check the RM-1
-#      geometry; later stages extend the same pipeline).
+#   3. runs the main job: `make -C cases/quickstart` (the RM-1 geometry, its mesh and steady
+#      solve pieces) and `make -C cases/rm1-dither-coarse -j2`: an unsteady run, RM-1 rolling
+#      with dithering canards on a coarse mesh, planned, meshed, remapped and solved over three
+#      revolutions (a few minutes on 2 cores).
 # Options: --deps-only (step 1 only), --no-deps (skip step 1), --no-run (skip step 3).
 set -euo pipefail
 cd "$(dirname "$0")"
@@ -53,5 +55,7 @@ fi
 
 if [ "$run" = 1 ]; then
   make -C cases/quickstart
-  echo "setup.sh: done. Run the tests with ./test.sh; open cases/quickstart/out/*.vtp in ParaView."
+  make -C cases/rm1-dither-coarse -j2
+  echo "setup.sh: done. Run the tests with ./test.sh; open cases/quickstart/out/*.vtp and"
+  echo "  cases/rm1-dither-coarse/out/solve/surface.pvd (the rolling airframe) in ParaView."
 fi
