@@ -36,7 +36,7 @@ int finish_unsteady(const UnsteadyReport& report, const std::filesystem::path& f
 
 int run_premeshed(const std::string& case_file, const std::string& plan_file,
                   const std::string& output_dir, const std::string& restart_file,
-                  int multigrid_levels) {
+                  int multigrid_levels, std::int64_t steps) {
     const Case c = load_case(case_file);
     if (c.time.mode != TimeSettings::Mode::unsteady)
         throw InputError(case_file + ": --plan is for unsteady cases (a steady run takes --mesh)");
@@ -47,16 +47,18 @@ int run_premeshed(const std::string& case_file, const std::string& plan_file,
             output_dir.empty() ? c.output.folder : std::filesystem::path(output_dir);
         if (!restart_file.empty()) options.restart_from = restart_file;
         options.multigrid_levels = multigrid_levels;
+        options.max_steps = steps;
         options.stop_requested = [] { return StopSignals::requested(); };
         return finish_unsteady(solve_premeshed<Dim>(c, plan, options), options.output_folder);
     };
     return c.info.dimension == 3 ? run.template operator()<3>() : run.template operator()<2>();
 }
 
-template <int Dim> int run_unsteady_on(SolverInputs& inputs, CartesianMesh<Dim>&& mesh,
-                                       const std::string& output_dir,
-                                       const std::string& restart_file, int multigrid_levels) {
+template <int Dim>
+int run_unsteady_on(SolverInputs& inputs, CartesianMesh<Dim>&& mesh, const std::string& output_dir,
+                    const std::string& restart_file, int multigrid_levels, std::int64_t steps) {
     UnsteadyOptions<Dim> options;
+    options.max_steps = steps;
     options.output_folder =
         output_dir.empty() ? inputs.c.output.folder : std::filesystem::path(output_dir);
     if (!restart_file.empty()) options.restart_from = restart_file;
@@ -67,7 +69,8 @@ template <int Dim> int run_unsteady_on(SolverInputs& inputs, CartesianMesh<Dim>&
 }
 
 int run_unsteady(SolverInputs& inputs, const std::string& output_dir,
-                 const std::string& restart_file, int multigrid_levels, const CLI::App& app) {
+                 const std::string& restart_file, int multigrid_levels, std::int64_t steps,
+                 const CLI::App& app) {
     if (app.count("--cycles") > 0 || app.count("--refine-marks") > 0)
         throw InputError("--cycles and --refine-marks are for steady runs; an unsteady run "
                          "takes time.inner_cycles per step");
@@ -77,9 +80,9 @@ int run_unsteady(SolverInputs& inputs, const std::string& output_dir,
                          "meshes and operators: give --plan out/steps.mk (make -C the case folder "
                          "builds them) instead of --mesh");
     return inputs.mesh3 ? run_unsteady_on<3>(inputs, std::move(*inputs.mesh3), output_dir,
-                                             restart_file, multigrid_levels)
+                                             restart_file, multigrid_levels, steps)
                         : run_unsteady_on<2>(inputs, std::move(*inputs.mesh2), output_dir,
-                                             restart_file, multigrid_levels);
+                                             restart_file, multigrid_levels, steps);
 }
 
 } // namespace
@@ -119,6 +122,11 @@ int main(int argc, char** argv) {
     app.add_option("--cycles", cycles,
                    "Cycle cap of a steady run (default: the case's time.cycles)")
         ->check(CLI::NonNegativeNumber);
+    std::int64_t steps = -1;
+    app.add_option("--steps", steps,
+                   "Physical steps of an unsteady run, counted from t = 0 (default: the case's "
+                   "time.steps)")
+        ->check(CLI::NonNegativeNumber);
     int multigrid_levels = -1;
     app.add_option("--multigrid-levels", multigrid_levels,
                    "Multigrid levels to use, the fine one included (1: single grid; default: the "
@@ -151,12 +159,15 @@ int main(int argc, char** argv) {
     add_common_options(app, common);
     return run_program("solver", app, argc, argv, common, [&]() -> int {
         if (!plan_file.empty())
-            return run_premeshed(case_file, plan_file, output_dir, restart_file, multigrid_levels);
+            return run_premeshed(case_file, plan_file, output_dir, restart_file, multigrid_levels,
+                                 steps);
         SolverInputs inputs = validate_solver_inputs(case_file, mesh_file);
         spdlog::info("inputs valid: case '{}' ({}D), mesh {}", inputs.c.info.name,
                      inputs.c.info.dimension, mesh_file);
         if (inputs.c.time.mode == TimeSettings::Mode::unsteady)
-            return run_unsteady(inputs, output_dir, restart_file, multigrid_levels, app);
+            return run_unsteady(inputs, output_dir, restart_file, multigrid_levels, steps, app);
+        if (app.count("--steps") > 0)
+            throw InputError("--steps is for unsteady runs; a steady run takes --cycles");
         SteadyOptions options;
         options.output_folder =
             output_dir.empty() ? inputs.c.output.folder : std::filesystem::path(output_dir);

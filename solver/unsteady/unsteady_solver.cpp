@@ -1,6 +1,7 @@
 #include "solver/unsteady/unsteady_solver.hpp"
 
 #include "common/cli/program.hpp"
+#include "common/log/log.hpp"
 #include "common/log/progress.hpp"
 #include "common/mesh/mesh_difference.hpp"
 #include "remap/operator/remap_operator.hpp"
@@ -639,15 +640,16 @@ UnsteadyReport run_dual_time(const Case& c, const CartesianMesh<Dim>* single_mes
     for (const auto& r : report.remaps) remap_seconds += r.seconds;
     if (!report.step_reports.empty()) {
         const double n = static_cast<double>(report.step_reports.size());
-        spdlog::info("unsteady: {} steps ({} this run), {:.1f} inner cycles per step, {:.2f} s per "
-                     "step, {:.2f} s in all ({} threads){}",
-                     report.steps, report.step_reports.size(), cycles / n, report.seconds / n,
-                     report.seconds, solver_threads(),
-                     report.remaps.empty()
-                         ? std::string()
-                         : fmt::format("; {} remaps, {:.2f} s in all ({:.1f}% of the run)",
-                                       report.remaps.size(), remap_seconds,
-                                       100.0 * remap_seconds / report.seconds));
+        spdlog::info(
+            "unsteady: {} steps ({} this run), {:.1f} inner cycles per step, {:.2f} s per "
+            "step, {:.2f} s in all ({} threads), peak memory {} bytes per cell{}",
+            report.steps, report.step_reports.size(), cycles / n, report.seconds / n,
+            report.seconds, solver_threads(),
+            peak_memory_bytes() / std::max<std::size_t>(stage->session->fine().cell_count(), 1),
+            report.remaps.empty() ? std::string()
+                                  : fmt::format("; {} remaps, {:.2f} s in all ({:.1f}% of the run)",
+                                                report.remaps.size(), remap_seconds,
+                                                100.0 * remap_seconds / report.seconds));
     }
     return report;
 }

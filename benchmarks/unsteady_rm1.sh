@@ -1,0 +1,65 @@
+#!/usr/bin/env bash
+# Benchmark of the dual-time solver on RM-1 rolling at 8.75 Hz, canards held at 15 deg, 1 deg of
+# roll a step (cases/rm1-roll; issue target: at most 15 s a 1-deg step at about 1M cells, 2
+# cores). For each mesh size (the case's 1M control volumes, and 0.3M with every max_level one
+# lower) it meshes the case, converges the steady flow (STEADY W-cycles, default 60) as the
+# start, runs STEPS physical steps (default 4) and prints the median wall time per step, the
+# inner cycles per step, the time a revolution would take and the peak memory per cell; writes
+# BUILD/benchmarks/unsteady_rm1.csv (benchmark,case,metric,value,unit,threads,cells). The
+# processor's vector extension is printed: compare ratios measured in one run.
+#   [CARTWHEEL_BUILD_DIR=DIR] benchmarks/unsteady_rm1.sh [STEPS] [STEADY] [SIZES]
+# SIZES: "1m 0.3m" (default), or one of them.
+set -euo pipefail
+top=$(cd "$(dirname "$0")/.." && pwd)
+build=${CARTWHEEL_BUILD_DIR:-$top/build}
+mesher=$build/bin/mesher
+solver=$build/bin/solver
+for exe in "$mesher" "$solver"; do [ -x "$exe" ] || { echo "build first: $exe is missing" >&2; exit 1; }; done
+steps=${1:-4}
+steady=${2:-60}
+sizes=${3:-"1m 0.3m"}
+threads=$(nproc)
+work=$build/benchmarks/unsteady_rm1
+mkdir -p "$work"
+csv=$build/benchmarks/unsteady_rm1.csv
+echo "benchmark,case,metric,value,unit,threads,cells" > "$csv.tmp"
+grep -qw avx512f /proc/cpuinfo && simd=AVX-512 || { grep -qw avx2 /proc/cpuinfo && simd=AVX2 || simd=baseline; }
+echo "unsteady_rm1: $threads threads, $simd, $steps steps after $steady steady W-cycles"
+median() { sort -g | awk '{a[NR]=$1} END {print a[int((NR+1)/2)]}'; }
+
+for size in $sizes; do
+  dir=$work/$size
+  mkdir -p "$dir"
+  case $size in
+    1m) cp "$top/cases/rm1-roll/case.toml" "$dir/case.toml" ;;
+    0.3m) sed -e 's/^max_level = 10 /max_level = 9  /' -e 's/^max_level = 12 /max_level = 11 /' \
+              -e 's/^cell_size = 0.125/cell_size = 0.25/' "$top/cases/rm1-roll/case.toml" > "$dir/case.toml" ;;
+    *) echo "unknown size $size (1m or 0.3m)" >&2; exit 2 ;;
+  esac
+  [ "$dir/mesh.cwm" -nt "$mesher" ] && [ "$dir/mesh.cwm" -nt "$dir/case.toml" ] ||
+    "$mesher" -q "$dir/case.toml" -o "$dir/mesh.cwm"
+  # The steady start: the same case at rest (no motion, no [time] unsteady keys).
+  awk '/^\[motion.roll\]/{skip=1} /^\[output\]/{skip=0; print "[time]\ncycles = '"$steady"'\n"} !skip' \
+    "$dir/case.toml" | sed 's/^fixed_deg/# fixed_deg/' > "$dir/steady.toml"
+  # Keep the canards' fixed deflection in the steady case: it is the mesh's geometry anyway.
+  "$solver" -q "$dir/steady.toml" --mesh "$dir/mesh.cwm" -o "$dir/steady" >/dev/null 2>&1 || {
+    echo "steady start failed (see $dir/steady)" >&2; exit 1; }
+  log=$dir/unsteady.log
+  "$solver" "$dir/case.toml" --mesh "$dir/mesh.cwm" -o "$dir/unsteady" --steps "$steps" \
+    --restart "$dir/steady/restart.cwr" >"$log" 2>&1
+  cells=$(grep -m1 -o 'solver: [0-9]* cells' "$log" | grep -o '[0-9]*')
+  per_step=$(awk -F, 'NR > 1 {print $5}' "$dir/unsteady/steps.csv" | median)
+  cycles=$(awk -F, 'NR > 1 {n++; c += $3} END {printf "%.1f", c / n}' "$dir/unsteady/steps.csv")
+  memory=$(grep -o 'peak memory [0-9]* bytes per cell' "$log" | grep -o '[0-9]*' | tail -1)
+  hours=$(awk -v s="$per_step" 'BEGIN {printf "%.2f", s * 360 / 3600}')
+  printf '  %-5s %8d cells: %6.2f s per 1-deg step (median of %d), %s inner cycles per step, %s h a revolution, %s B per cell\n' \
+    "$size" "$cells" "$per_step" "$steps" "$cycles" "$hours" "$memory"
+  {
+    echo "unsteady_rm1,rm1-roll-$size,seconds_per_step,$per_step,s,$threads,$cells"
+    echo "unsteady_rm1,rm1-roll-$size,inner_cycles_per_step,$cycles,cycles,$threads,$cells"
+    echo "unsteady_rm1,rm1-roll-$size,hours_per_revolution,$hours,h,$threads,$cells"
+    echo "unsteady_rm1,rm1-roll-$size,peak_memory_per_cell,$memory,B,$threads,$cells"
+  } >> "$csv.tmp"
+done
+mv "$csv.tmp" "$csv"
+echo "wrote $csv"
