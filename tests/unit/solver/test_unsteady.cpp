@@ -299,14 +299,8 @@ void expect_temporal_order(const std::string& scheme, double expected, double to
                    p1, 1e9);
 }
 
-/// A circle (radius 0.5, wall cells of 1/32) at M 0.3 in a 32-wide square, the whole domain
-/// pitching about the circle's centre by 10 deg at k = 0.5: the flow about a body turning about its
-/// own axis of symmetry is the steady one, whatever the rate, if the moving faces are right.
-Case pitching_circle_case(const std::string& name, const std::string& time) {
-    return solver_case("unsteady_" + name, R"(
-[case]
-name = ")" + name + R"("
-dimension = 2
+/// The circle of the pitching tests and its mesh (wall cells of 1/32 of its diameter).
+const std::string circle_geometry = R"(
 [geometry]
 max_level = 10
 [[geometry.part]]
@@ -323,7 +317,17 @@ kind = "box"
 lo = [-1.0, -1.0]
 hi = [1.0, 1.0]
 level = 8
-[freestream]
+)";
+
+/// A circle (radius 0.5, wall cells of 1/32) at M 0.3 in a 32-wide square, the whole domain
+/// pitching about the circle's centre by 10 deg at k = 0.5: the flow about a body turning about its
+/// own axis of symmetry is the steady one, whatever the rate, if the moving faces are right.
+Case pitching_circle_case(const std::string& name, const std::string& time) {
+    return solver_case("unsteady_" + name, R"(
+[case]
+name = ")" + name + R"("
+dimension = 2
+)" + circle_geometry + R"([freestream]
 mach = 0.3
 alpha_deg = 5.0
 temperature_k = 288.15
@@ -380,23 +384,7 @@ Case steady_circle_case(double alpha_deg) {
 [case]
 name = "circle-pitching"
 dimension = 2
-[geometry]
-max_level = 10
-[[geometry.part]]
-shape = "circle"
-radius = 0.5
-segments = 1024
-[domain]
-lo = [-16.0, -16.0]
-hi = [16.0, 16.0]
-root_cells = [1, 1]
-base_level = 4
-[[refine]]
-kind = "box"
-lo = [-1.0, -1.0]
-hi = [1.0, 1.0]
-level = 8
-[freestream]
+)" + circle_geometry + R"([freestream]
 mach = 0.3
 alpha_deg = )" + std::to_string(alpha_deg) + R"(
 [reference]
