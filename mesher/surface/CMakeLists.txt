@@ -6,6 +6,8 @@ cartwheel_module(NAME mesher_surface
     union.cpp
     union_2d.cpp
     union_3d.cpp
+    rounding_repair_2d.cpp
+    rounding_repair_3d.cpp
     inside_2d.cpp
     inside_3d.cpp
   PUBLIC_LIBS cartwheel::common

@@ -5,6 +5,7 @@
 #include "common/core/error.hpp"
 #include "common/geometry/checks.hpp"
 #include "mesher/surface/fp_environment.hpp"
+#include "mesher/surface/rounding_repair.hpp"
 #include "mesher/surface/shells.hpp"
 #include "mesher/surface/union_boolean.hpp"
 
@@ -151,6 +152,15 @@ template <int Dim> Surface<Dim> surface_union(const Surface<Dim>& surface) {
                 "surface union of components {}: the union is not a manifold surface (shells "
                 "touch along an edge or at a single point); move them apart or make them overlap",
                 names));
+        surface_detail::RoundingRepair repair;
+        {
+            surface_detail::ScopedLibraryFpEnv fp(surface_detail::Denormals::keep);
+            repair = surface_detail::repair_rounding(merged.surface, merged.rounded);
+        }
+        if (repair.degenerate > 0 || repair.acted())
+            spdlog::info("surface union of components {}: rounding its {} new vertices to double "
+                         "left {}",
+                         names, merged.new_vertices, repair.describe(Dim));
         const std::size_t voids = drop_voids(merged.surface);
         try {
             surface_detail::ScopedLibraryFpEnv fp(surface_detail::Denormals::keep);
@@ -158,8 +168,11 @@ template <int Dim> Surface<Dim> surface_union(const Surface<Dim>& surface) {
         } catch (const InputError& e) {
             throw InputError(fmt::format(
                 "surface union of components {}: the result, after rounding its {} new vertices "
-                "to double, is invalid: {}",
-                names, merged.new_vertices, e.what()));
+                "to double{}, is invalid: {}",
+                names, merged.new_vertices,
+                repair.degenerate > 0 || repair.acted() ? " and repairing " + repair.describe(Dim)
+                                                        : "",
+                e.what()));
         }
         const auto check_end = std::chrono::steady_clock::now();
         std::size_t input_facets = 0;

@@ -162,7 +162,9 @@ MergedShells<2> ShellBoolean<2>::unite(const std::vector<std::vector<std::int32_
         const auto first = static_cast<std::int32_t>(merged.surface.vertices.size());
         const auto add_vertex = [&](const Point& p) {
             const double x = CGAL::to_double(p.x()), y = CGAL::to_double(p.y());
-            if (input_points.find({x, y}) == input_points.end()) ++merged.new_vertices;
+            const bool rounded = input_points.find({x, y}) == input_points.end();
+            merged.rounded.push_back(rounded ? 1 : 0);
+            if (rounded) ++merged.new_vertices;
             merged.surface.vertices.emplace_back(x, y);
         };
         for (std::size_t k = 0; k < loop.size(); ++k, ++e) {

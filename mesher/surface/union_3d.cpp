@@ -181,7 +181,9 @@ MergedShells<3> ShellBoolean<3>::unite(const std::vector<std::vector<std::int32_
                 const Point& p = result.point(v);
                 i = static_cast<std::int32_t>(merged.surface.vertices.size());
                 merged.surface.vertices.emplace_back(p.x(), p.y(), p.z());
-                if (input_points.find(p) == input_points.end()) ++merged.new_vertices;
+                const bool rounded = input_points.find(p) == input_points.end();
+                merged.rounded.push_back(rounded ? 1 : 0);
+                if (rounded) ++merged.new_vertices;
             }
             facet[k++] = i;
         }

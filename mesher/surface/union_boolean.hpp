@@ -18,6 +18,8 @@ template <int Dim> struct MergedShells {
     Surface<Dim> surface;         ///< the union's boundary, components as in the input
     bool manifold = true;         ///< false: CGAL found a non-manifold union (touching shells)
     std::size_t new_vertices = 0; ///< vertices not at an input vertex (rounded to double)
+    /// Per vertex of `surface`: 1 if it is new (rounded to double), 0 if at an input vertex.
+    std::vector<char> rounded;
 };
 
 /// Overlap tests and unions over the shells of one surface; both refer to shells by index

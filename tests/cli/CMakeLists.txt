@@ -21,3 +21,7 @@ cartwheel_add_test(NAME test_pipeline_revolution
                    SOURCES test_pipeline_revolution.cpp
                    LABELS slow TIMEOUT 5400 LIBRARIES cartwheel::casefile cartwheel_pipeline_harness)
 add_dependencies(test_pipeline_revolution mesher remap)
+
+# The mesher on geometries whose surface union needs the rounding repair (issue 23).
+cartwheel_add_test(NAME test_cli_union SOURCES test_cli_union.cpp LABELS unit)
+add_dependencies(test_cli_union mesher)

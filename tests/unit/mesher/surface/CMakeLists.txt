@@ -7,5 +7,6 @@ cartwheel_add_test(NAME test_mesher_surface
     test_union_3d.cpp
     test_union_2d.cpp
     test_inside.cpp
+    test_rounding_repair.cpp
   LABELS unit
   LIBRARIES cartwheel::mesher_surface cartwheel::shapes CGAL::CGAL TBB::tbb)

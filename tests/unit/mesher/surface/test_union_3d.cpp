@@ -12,6 +12,7 @@
 #include "tests/unit/mesher/surface/cgal_reference.hpp"
 #include "tests/unit/mesher/surface/spheres.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <numbers>
@@ -242,6 +243,40 @@ TEST(SurfaceUnion3d, Rm1MissileUnionIsValidAndConservesVolume) {
         }
         EXPECT_GT(count, 100u) << u.components[c].name;
     }
+}
+
+// Issue 23: uncanted "x" tails on a cone-nosed body. Each fin's sharp trailing edge lies in the
+// base plane along a base spoke at 45 deg; the exact union's intersection points there lie
+// within an ulp of the body's vertices, and rounding them used to leave zero-area and folded
+// triangles. The repair must leave a valid union with the exact union's volume.
+TEST(SurfaceUnion3d, UncantedXTailsSurviveRounding) {
+    const Triangulation m = from_recipe(
+        "shape = \"missile\"\n"
+        "body = { nose = \"cone\", half_angle = 10.0, length = 10.0 }\n"
+        "canards = { count = 0 }\n"
+        "tails = { count = 4, root_chord = 1.0, tip_chord = 1.0, span = 1.0, cant = 0.0 }\n");
+    ASSERT_EQ(m.components.size(), 5u);
+    const Triangulation u = surface_union(m);
+    const SurfaceReport report = checked(u);
+    EXPECT_EQ(report.shells.size(), 1u);
+    const int body = m.find_component("body");
+    Triangulation fins = m;
+    fins.facets.clear();
+    fins.facet_component.clear();
+    double fin_volume = 0.0;
+    for (std::size_t f = 0; f < m.facets.size(); ++f)
+        if (m.facet_component[f] != body) {
+            fins.facets.push_back(m.facets[f]);
+            fins.facet_component.push_back(m.facet_component[f]);
+        }
+    for (int c = 0; c < 5; ++c)
+        if (c != body) fin_volume += enclosed_volume(m, c);
+    const double buried = test::intersection_volume(only_component(m, body), fins);
+    const double expected = enclosed_volume(m, body) + fin_volume - buried;
+    EXPECT_NEAR(enclosed_volume(u), expected, 1e-12 * expected);
+    for (int c = 0; c < 5; ++c)
+        EXPECT_GT(std::count(u.facet_component.begin(), u.facet_component.end(), c), 100)
+            << u.components[c].name;
 }
 
 } // namespace

@@ -1,0 +1,87 @@
+#pragma once
+/// \file
+/// Internal to mesher/surface (not part of its interface): the repair of what rounding the
+/// exact union's new vertices to double can break, in exact arithmetic on the rounded
+/// coordinates (CGAL's exact predicates on doubles), with no geometric change at all.
+///
+/// Why it is needed: the union's topology is exact, but a vertex of the exact union that lies
+/// within half an ulp of another vertex, or of the line through two others, can round onto
+/// it. The exact union of coinciding features has such vertices: the trailing edge of an
+/// uncanted fin lying in the base plane along a base spoke (the "x"-tail missile of issue 23:
+/// the fin's edge and the spoke differ by the rounding of cos 45 deg and sin 45 deg, so their
+/// exact intersections lie 1e-17 apart), a fin plane through a body vertex. After rounding,
+/// a triangle can have all three vertices on one line (zero area) or two at one point.
+///
+/// Which vertices may move: only the new ones (`rounded`), and only onto a neighbouring vertex
+/// within round-off (snap_ulps = 8 ulps of the largest coordinate: the exact point was that
+/// close, and half an ulp of rounding already moved it). Input vertices never move, and
+/// nothing is done to a facet whose vertices are all input vertices unless it has zero area.
+///
+/// What is repaired, 3D (a closed, oriented triangulation; every operation keeps it closed,
+/// manifold and oriented; the point set covered by the surface moves by at most the snap
+/// distance, so the enclosed volume is the exact union's within round-off):
+/// - an edge whose ends are one point, or whose new end lies within round-off of the other
+///   end: the edge is collapsed (the new end merged into the other; the two triangles on the
+///   edge disappear), if the link condition holds (the two ends have exactly the two opposite
+///   vertices as common neighbours). This is snap rounding of that vertex onto its neighbour;
+/// - a zero-area triangle with three distinct vertices, or a triangle with a new vertex
+///   within round-off of the opposite (longest) edge: that edge is flipped, which splits the
+///   neighbouring triangle at the middle vertex (the two new triangles cover the neighbour,
+///   exactly when the triangle had zero area, and take its component), if the new edge does
+///   not exist already. No point moves.
+/// Repeated until no such facet is left or no operation applies (then the caller's
+/// check_surface reports what is left).
+/// 2D (closed loops): a segment whose ends are one point, or whose new end lies within
+/// round-off of the other, is removed (its ends merged); a loop left with all its points on
+/// one line, which rounding has flattened (its exact area is below round-off), is removed.
+///
+/// Cost: a few flops and one exact collinearity test per facet when nothing needs repair;
+/// otherwise an edge map per pass, passes bounded.
+
+#include "common/geometry/surface.hpp"
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+
+namespace cartwheel::surface_detail {
+
+/// What repair_rounding did.
+struct RoundingRepair {
+    std::size_t degenerate = 0; ///< degenerate facets found before the repair
+    std::size_t collapses = 0;  ///< edges of coincident vertices collapsed (2D: segments removed)
+    std::size_t snaps = 0;      ///< new vertices merged into a neighbour within round-off
+    double largest_snap = 0.0;  ///< largest coordinate change of a snapped vertex
+    std::size_t flips = 0;      ///< edges flipped to split a neighbour at a collinear vertex
+    std::size_t loops_removed = 0; ///< 2D: loops flattened by rounding, removed
+    std::size_t left = 0;          ///< degenerate facets the repair could not remove
+
+    bool acted() const { return collapses + snaps + flips + loops_removed > 0; }
+    /// "3 zero-area triangles: 2 edge flips, 1 collapse of coincident vertices".
+    std::string describe(int dim) const;
+};
+
+inline std::string RoundingRepair::describe(int dim) const {
+    std::string text = std::to_string(degenerate) +
+                       (dim == 3 ? " zero-area triangle(s)" : " zero-length segment(s)");
+    text += " and features below round-off: " + std::to_string(collapses) +
+            " collapse(s) of coincident vertices, " + std::to_string(snaps) +
+            " new vertex(es) snapped onto a neighbour (by at most " +
+            fmt::format("{:.2g}", largest_snap) + ")";
+    if (dim == 3) text += ", " + std::to_string(flips) + " edge flip(s) at collinear vertices";
+    if (loops_removed > 0)
+        text += ", " + std::to_string(loops_removed) + " loop(s) flattened to a line removed";
+    if (left > 0) text += ", " + std::to_string(left) + " left unrepaired";
+    return text;
+}
+
+/// Repairs `surface` (closed, oriented shells, as the union produces them) in place as
+/// described in the file comment; `rounded[v]` is 1 for a new vertex (empty or short: none).
+/// Facets keep their order except that removed ones are dropped; vertices no facet uses are
+/// removed. Call inside a ScopedLibraryFpEnv (CGAL's filters).
+template <int Dim>
+RoundingRepair repair_rounding(Surface<Dim>& surface, const std::vector<char>& rounded = {});
+
+} // namespace cartwheel::surface_detail
