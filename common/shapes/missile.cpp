@@ -87,18 +87,24 @@ double radial_clearance(const BodySpec& body, const Vec3& p) {
 struct RootCheck {
     std::string component;
     double clearance;
-    double axial_overshoot; ///< > 0 if a corner is past the base or ahead of the shoulder
+    double ahead;   ///< > 0 if a corner is ahead of the shoulder (on the nose)
+    double first_x; ///< smallest x of a corner
 };
+
+/// Axial comparisons allow the round-off of the root's construction (an uncanted tail's
+/// embedded trailing edge is x_le + chord, which can land an ulp past the base: 1.78e-15 at a
+/// base of 10).
+double axial_tolerance(const BodySpec& body) { return 1e-12 * std::max(body.length, 1.0); }
 
 std::vector<RootCheck> root_checks(const MissileSpec& spec) {
     std::vector<RootCheck> out;
     auto check = [&](const std::string& name, const std::vector<Vec3>& corners) {
-        RootCheck c{name, std::numeric_limits<double>::infinity(), 0.0};
+        RootCheck c{name, std::numeric_limits<double>::infinity(), 0.0,
+                    std::numeric_limits<double>::infinity()};
         for (const Vec3& p : corners) {
             c.clearance = std::min(c.clearance, radial_clearance(spec.body, p));
-            const double ahead = shoulder_x(spec.body) - p.x();
-            const double behind = p.x() - spec.body.length;
-            c.axial_overshoot = std::max({c.axial_overshoot, ahead, behind});
+            c.ahead = std::max(c.ahead, shoulder_x(spec.body) - p.x());
+            c.first_x = std::min(c.first_x, p.x());
         }
         out.push_back(c);
     };
@@ -118,12 +124,18 @@ std::vector<RootCheck> root_checks(const MissileSpec& spec) {
 } // namespace
 
 std::optional<std::string> missile_root_problem(const MissileSpec& spec) {
+    const double tolerance = axial_tolerance(spec.body);
     for (const RootCheck& c : root_checks(spec)) {
-        // A corner on the base plane (an uncanted tail's trailing edge) still closes the union.
-        if (c.axial_overshoot > 0.0)
-            return fmt::format("the root of '{}' reaches {} beyond the cylinder part of the body "
-                               "(fins must root between x = {} and the base)",
-                               c.component, c.axial_overshoot, shoulder_x(spec.body));
+        if (c.ahead > tolerance)
+            return fmt::format("the root of '{}' reaches {:.3g} ahead of the cylinder part of the "
+                               "body (fins must root aft of x = {})",
+                               c.component, c.ahead, shoulder_x(spec.body));
+        // A root overhanging the base is allowed (the part behind the base is wetted), but
+        // some of it must be inside the body, or the fin would not be attached.
+        if (!(c.first_x < spec.body.length - tolerance))
+            return fmt::format("the root of '{}' lies behind the base (its foremost root corner "
+                               "at x = {}, the base at x = {}): fins must root on the body",
+                               c.component, c.first_x, spec.body.length);
         if (!(c.clearance > 1e-9 * spec.body.diameter))
             return fmt::format("the embedded root of '{}' is not inside the faceted body "
                                "(clearance {:.3g} at canard deflection {} deg): embed it deeper",

@@ -50,10 +50,15 @@ std::vector<std::string> missile_component_names(const MissileSpec& spec);
 std::vector<HingeLine> missile_hinge_lines(const MissileSpec& spec);
 
 /// Why the union body + fins would not be closed, or nothing: every corner of every embedded
-/// root section (at the spec's deflection and cant) must lie on the cylinder part of the body
-/// (shoulder <= x <= base) and strictly inside the faceted cylinder, the regular polygon of
-/// azimuthal_segments sides (inscribed radius R cos(pi / n)). The root sections are convex and
-/// so is the faceted cylinder, so the corners decide. Names the component and deflection.
+/// root section (at the spec's deflection and cant) must lie aft of the shoulder (on the
+/// cylinder part of the body, not on the nose) and strictly inside the faceted cylinder, the
+/// regular polygon of azimuthal_segments sides (inscribed radius R cos(pi / n)) continued past
+/// the base; some corner must lie ahead of the base. The root sections are convex and so is
+/// the faceted cylinder, so the corners decide: the root is buried where it is ahead of the
+/// base, and a fin may overhang the base (the part of its root section behind the base is then
+/// wetted). Axial comparisons allow 1e-12 of the body length (round-off of the construction: an
+/// uncanted tail's trailing edge computed an ulp past the base). Names the component and
+/// deflection.
 std::optional<std::string> missile_root_problem(const MissileSpec& spec);
 
 /// Smallest distance from a root corner of any canard or tail to the faceted cylinder wall

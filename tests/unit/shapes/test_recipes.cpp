@@ -160,6 +160,25 @@ TEST(Recipes, BadRecipesNameTheKeyAndLine) {
     // A root too shallow for the recipe's deflection leaves the body: refused at parse time.
     EXPECT_THAT(error("shape = 'missile'\n[canards]\nembed_depth = 0.005\ndeflection = 15\n"),
                 HasSubstr("canards: the embedded root of 'canard_right' is not inside"));
-    EXPECT_THAT(error("shape = 'missile'\n[tails]\nroot_le_x = 19\n"),
-                HasSubstr("beyond the cylinder part"));
+    // A root wholly behind the base, or reaching onto the nose, is refused.
+    EXPECT_THAT(error("shape = 'missile'\n[tails]\nroot_le_x = 21\n"),
+                HasSubstr("tails: the root of 'tail_1' lies behind the base"));
+    EXPECT_THAT(error("shape = 'missile'\n[tails]\nroot_le_x = 0.2\n"),
+                HasSubstr("ahead of the cylinder part"));
+}
+
+TEST(Recipes, FinsMayOverhangTheBaseAndRoundOffIsNoOvershoot) {
+    // Tails overhanging the base by 0.5 D (their root section partly behind the base).
+    const Triangulation overhang =
+        build_surface_3d(recipe_from("shape = 'missile'\n[tails]\nroot_le_x = 19\n"));
+    EXPECT_EQ(overhang.components.size(), 7u);
+    // Issue 23: the embedded trailing edge of these uncanted tails is computed as x_le + chord
+    // = 10 + 1.78e-15, one ulp past a base at 10; that is round-off, not an overshoot.
+    const ShapeRecipe r = recipe_from("shape = 'missile'\nbody = { length = 10 }\n"
+                                      "tails = { root_chord = 0.6, tip_chord = 0.3, cant = 0 }\n");
+    const Triangulation t = build_surface_3d(r);
+    double aft = -1e300;
+    for (const Vec3& v : t.vertices) aft = std::max(aft, v.x());
+    EXPECT_GT(aft, 10.0);
+    EXPECT_LT(aft, 10.0 + 1e-14);
 }
