@@ -12,6 +12,10 @@
 /// exact intersections lie 1e-17 apart), a fin plane through a body vertex. After rounding,
 /// a triangle can have all three vertices on one line (zero area) or two at one point.
 ///
+/// Two stages (surface_union): the exact repair first, which moves nothing; only if the result
+/// still fails check_surface (a rounded vertex landed on the wrong side of a neighbour: a fold
+/// reported as two intersecting triangles), the snapping repair below. A union that was valid
+/// after rounding is thus never changed beyond exact degeneracies.
 /// Which vertices may move: only the new ones (`rounded`), and only onto a neighbouring vertex
 /// within round-off (snap_ulps = 8 ulps of the largest coordinate: the exact point was that
 /// close, and half an ulp of rounding already moved it). Input vertices never move, and
@@ -78,10 +82,13 @@ inline std::string RoundingRepair::describe(int dim) const {
 }
 
 /// Repairs `surface` (closed, oriented shells, as the union produces them) in place as
-/// described in the file comment; `rounded[v]` is 1 for a new vertex (empty or short: none).
-/// Facets keep their order except that removed ones are dropped; vertices no facet uses are
-/// removed. Call inside a ScopedLibraryFpEnv (CGAL's filters).
+/// described in the file comment; `rounded[v]` is 1 for a new vertex (kept in step with the
+/// vertices: resized to them, compacted with them). With `snap` false only what is exactly
+/// degenerate is repaired (coincident vertices, zero-area triangles: no point moves); with
+/// `snap` true also the features below round-off (snaps and near-collinear flips). Facets keep
+/// their order except that removed ones are dropped; vertices no facet uses are removed. Call
+/// inside a ScopedLibraryFpEnv (CGAL's filters).
 template <int Dim>
-RoundingRepair repair_rounding(Surface<Dim>& surface, const std::vector<char>& rounded = {});
+RoundingRepair repair_rounding(Surface<Dim>& surface, std::vector<char>& rounded, bool snap);
 
 } // namespace cartwheel::surface_detail

@@ -30,10 +30,10 @@ struct LoopPoint {
 
 double snap_distance(const Vec2& a, const Vec2& b) { return (a - b).cwiseAbs().maxCoeff(); }
 
-bool below_round_off(const LoopPoint& a, const LoopPoint& b) {
+bool below_round_off(const LoopPoint& a, const LoopPoint& b, bool snap) {
     const double d = snap_distance(a.point, b.point);
     if (d == 0.0) return true;
-    if (!a.rounded && !b.rounded) return false;
+    if (!snap || (!a.rounded && !b.rounded)) return false;
     const double scale = std::max(a.point.cwiseAbs().maxCoeff(), b.point.cwiseAbs().maxCoeff());
     return d <= snap_ulps * std::numeric_limits<double>::epsilon() * scale;
 }
@@ -41,7 +41,7 @@ bool below_round_off(const LoopPoint& a, const LoopPoint& b) {
 } // namespace
 
 template <>
-RoundingRepair repair_rounding<2>(Surface<2>& surface, const std::vector<char>& rounded) {
+RoundingRepair repair_rounding<2>(Surface<2>& surface, std::vector<char>& rounded, bool snap) {
     RoundingRepair r;
     const auto is_rounded = [&](std::int32_t v) {
         return static_cast<std::size_t>(v) < rounded.size() && rounded[v] != 0;
@@ -69,7 +69,7 @@ RoundingRepair repair_rounding<2>(Surface<2>& surface, const std::vector<char>& 
             const LoopPoint& a = loop[k];
             const LoopPoint& b = loop[(k + 1) % loop.size()];
             if (a.point == b.point) ++r.degenerate;
-            any = any || below_round_off(a, b);
+            any = any || below_round_off(a, b, snap);
         }
         loops.push_back(std::move(loop));
     }
@@ -89,12 +89,13 @@ RoundingRepair repair_rounding<2>(Surface<2>& surface, const std::vector<char>& 
 
     Surface<2> out;
     out.components = surface.components;
+    std::vector<char> out_rounded;
     for (auto& loop : loops) {
         // Merge the ends of every segment below round-off: the start goes (keeping an input
         // point if either end is one), the merged point starts the next segment.
         for (std::size_t k = 0; loop.size() > 1 && k < loop.size();) {
             const std::size_t next = (k + 1) % loop.size();
-            if (!below_round_off(loop[k], loop[next])) {
+            if (!below_round_off(loop[k], loop[next], snap)) {
                 ++k;
                 continue;
             }
@@ -116,6 +117,7 @@ RoundingRepair repair_rounding<2>(Surface<2>& surface, const std::vector<char>& 
         const auto first = static_cast<std::int32_t>(out.vertices.size());
         for (const LoopPoint& lp : loop) {
             out.vertices.push_back(lp.point);
+            out_rounded.push_back(lp.rounded ? 1 : 0);
             const auto a = static_cast<std::int32_t>(out.vertices.size()) - 1;
             out.facets.push_back({a, a + 1});
             out.facet_component.push_back(lp.component);
@@ -123,6 +125,7 @@ RoundingRepair repair_rounding<2>(Surface<2>& surface, const std::vector<char>& 
         out.facets.back()[1] = first;
     }
     surface = std::move(out);
+    rounded = std::move(out_rounded);
     return r;
 }
 

@@ -35,8 +35,10 @@ constexpr double snap_ulps = 8.0;
 
 class Repair3 {
   public:
-    Repair3(Surface<3>& s, const std::vector<char>& rounded)
-        : m_s(s), m_rounded(rounded), m_removed(s.facets.size(), 0) {}
+    Repair3(Surface<3>& s, std::vector<char>& rounded, bool snap)
+        : m_s(s), m_rounded(rounded), m_snap(snap), m_removed(s.facets.size(), 0) {
+        m_rounded.resize(s.vertices.size(), 0);
+    }
 
     RoundingRepair run() {
         RoundingRepair r;
@@ -82,7 +84,8 @@ class Repair3 {
     };
 
     Surface<3>& m_s;
-    const std::vector<char>& m_rounded;
+    std::vector<char>& m_rounded; ///< kept in step with the vertices
+    bool m_snap;                  ///< act on features below round-off, not only exact ones
     std::vector<char> m_removed;
     std::unordered_map<std::uint64_t, std::int32_t> m_edge_face; ///< directed edge -> facet
     std::vector<std::vector<std::int32_t>> m_vertex_faces;
@@ -131,7 +134,8 @@ class Repair3 {
     Action classify(std::int32_t f) const {
         const auto& t = m_s.facets[f];
         const bool exact_degenerate = is_degenerate(f);
-        if (!exact_degenerate && !rounded(t[0]) && !rounded(t[1]) && !rounded(t[2])) return {};
+        if (!exact_degenerate && (!m_snap || (!rounded(t[0]) && !rounded(t[1]) && !rounded(t[2]))))
+            return {};
         const double tol = tolerance(t);
         // The shortest edge: coincident ends, or a new end within round-off of the other.
         int shortest = 0;
@@ -141,7 +145,7 @@ class Repair3 {
             if (length[k] < length[shortest]) shortest = k;
         const std::int32_t a = t[shortest], b = t[(shortest + 1) % 3];
         if (length[shortest] == 0.0) return {Action::collapse, shortest, true};
-        if (length[shortest] <= tol && (rounded(a) || rounded(b)))
+        if (m_snap && length[shortest] <= tol && (rounded(a) || rounded(b)))
             return {Action::collapse, shortest, rounded(b)}; // keep an input vertex if any
         // The vertex opposite the longest edge on it (exactly) or within round-off of it.
         int longest = 0;
@@ -155,6 +159,7 @@ class Repair3 {
                     return {Action::flip, m, true};
             return {};
         }
+        if (!m_snap) return {};
         const Vec3 p = m_s.vertices[t[longest]], q = m_s.vertices[t[(longest + 1) % 3]];
         const Vec3 e = q - p;
         const double height = e.cross(m_s.vertices[t[middle]] - p).norm() / e.norm();
@@ -268,9 +273,11 @@ class Repair3 {
         for (std::size_t v = 0; v < m_s.vertices.size(); ++v)
             if (index[v] == 0) {
                 m_s.vertices[static_cast<std::size_t>(next)] = m_s.vertices[v];
+                m_rounded[static_cast<std::size_t>(next)] = m_rounded[v];
                 index[v] = next++;
             }
         m_s.vertices.resize(static_cast<std::size_t>(next));
+        m_rounded.resize(static_cast<std::size_t>(next));
         for (auto& t : m_s.facets)
             for (std::int32_t& v : t) v = index[v];
     }
@@ -279,8 +286,8 @@ class Repair3 {
 } // namespace
 
 template <>
-RoundingRepair repair_rounding<3>(Surface<3>& surface, const std::vector<char>& rounded) {
-    return Repair3(surface, rounded).run();
+RoundingRepair repair_rounding<3>(Surface<3>& surface, std::vector<char>& rounded, bool snap) {
+    return Repair3(surface, rounded, snap).run();
 }
 
 } // namespace cartwheel::surface_detail

@@ -152,28 +152,41 @@ template <int Dim> Surface<Dim> surface_union(const Surface<Dim>& surface) {
                 "surface union of components {}: the union is not a manifold surface (shells "
                 "touch along an edge or at a single point); move them apart or make them overlap",
                 names));
+        // The exact repair (nothing moves), then the check; only if that fails, the snapping
+        // repair of features below round-off on the same rounded union, and the check again.
+        const Surface<Dim> rounded_union = merged.surface;
+        std::vector<char> rounded = merged.rounded;
+        std::size_t voids = 0;
         surface_detail::RoundingRepair repair;
-        {
-            surface_detail::ScopedLibraryFpEnv fp(surface_detail::Denormals::keep);
-            repair = surface_detail::repair_rounding(merged.surface, merged.rounded);
+        std::string first_problem;
+        for (const bool snap : {false, true}) {
+            if (snap) {
+                merged.surface = rounded_union;
+                rounded = merged.rounded;
+            }
+            {
+                surface_detail::ScopedLibraryFpEnv fp(surface_detail::Denormals::keep);
+                repair = surface_detail::repair_rounding(merged.surface, rounded, snap);
+            }
+            voids = drop_voids(merged.surface);
+            try {
+                surface_detail::ScopedLibraryFpEnv fp(surface_detail::Denormals::keep);
+                check_surface(merged.surface, "surface union");
+                first_problem.clear();
+                break;
+            } catch (const InputError& e) {
+                if (first_problem.empty()) first_problem = e.what();
+                if (snap)
+                    throw InputError(fmt::format(
+                        "surface union of components {}: the result, after rounding its {} new "
+                        "vertices to double, is invalid: {} (and still after repairing {}: {})",
+                        names, merged.new_vertices, first_problem, repair.describe(Dim), e.what()));
+            }
         }
         if (repair.degenerate > 0 || repair.acted())
             spdlog::info("surface union of components {}: rounding its {} new vertices to double "
                          "left {}",
                          names, merged.new_vertices, repair.describe(Dim));
-        const std::size_t voids = drop_voids(merged.surface);
-        try {
-            surface_detail::ScopedLibraryFpEnv fp(surface_detail::Denormals::keep);
-            check_surface(merged.surface, "surface union");
-        } catch (const InputError& e) {
-            throw InputError(fmt::format(
-                "surface union of components {}: the result, after rounding its {} new vertices "
-                "to double{}, is invalid: {}",
-                names, merged.new_vertices,
-                repair.degenerate > 0 || repair.acted() ? " and repairing " + repair.describe(Dim)
-                                                        : "",
-                e.what()));
-        }
         const auto check_end = std::chrono::steady_clock::now();
         std::size_t input_facets = 0;
         for (std::int32_t sh : group) input_facets += shells.shell_facets[sh].size();

@@ -14,3 +14,11 @@ set_tests_properties(test_build_mesh_full PROPERTIES LABELS "slow;verification" 
 add_subdirectory(octree)
 add_subdirectory(cutcell)
 add_subdirectory(surface)
+# Robustness campaign of the surface union (issue 23): seeded random arrangements, each meshed
+# and checked; the CI share here, ten times as many behind the slow label.
+cartwheel_add_test(NAME test_union_campaign SOURCES test_union_campaign.cpp LABELS unit
+                   LIBRARIES cartwheel::mesher)
+add_test(NAME test_union_campaign_slow
+         COMMAND test_union_campaign --gtest_filter=CampaignSlow.* --gtest_also_run_disabled_tests
+         WORKING_DIRECTORY ${PROJECT_BINARY_DIR})
+set_tests_properties(test_union_campaign_slow PROPERTIES LABELS slow TIMEOUT 7200)

@@ -13,7 +13,13 @@
 namespace cartwheel {
 namespace {
 
-using surface_detail::repair_rounding;
+using surface_detail::RoundingRepair;
+
+/// The repair with every vertex an input vertex (1: new) and snapping off unless asked.
+template <int Dim>
+RoundingRepair repair_rounding(Surface<Dim>& s, bool snap = false, std::vector<char> rounded = {}) {
+    return surface_detail::repair_rounding(s, rounded, snap);
+}
 
 /// The unit cube [0, 2]^3 (12 outward triangles), component "cube".
 Triangulation cube() {
@@ -106,6 +112,25 @@ TEST(RoundingRepair3d, CoincidentVerticesAreMerged) {
     EXPECT_EQ(r.degenerate, 2u);
     EXPECT_EQ(r.collapses, 1u);
     EXPECT_EQ(r.left, 0u);
+    EXPECT_EQ(s.facets.size(), 12u);
+    EXPECT_EQ(s.vertices.size(), 8u);
+    EXPECT_DOUBLE_EQ(checked(s).total_volume, 8.0);
+}
+
+TEST(RoundingRepair3d, NewVertexWithinRoundOffIsSnappedOnlyWhenAsked) {
+    // The edge (0, 2) split at a new vertex one ulp from vertex 2 (0, 2, 0): a triangle pair of
+    // sub-round-off size that rounding could have folded.
+    Triangulation s = cube();
+    const std::int32_t m = split_edge(s, 0, 2, Vec3(0.0, std::nextafter(2.0, 0.0), 0.0));
+    std::vector<char> rounded(s.vertices.size(), 0);
+    rounded[static_cast<std::size_t>(m)] = 1;
+    Triangulation exact_only = s;
+    const auto r0 = repair_rounding(exact_only, false, rounded);
+    EXPECT_FALSE(r0.acted());
+    EXPECT_EQ(exact_only.facets, s.facets);
+    const auto r = repair_rounding(s, true, rounded);
+    EXPECT_EQ(r.snaps, 1u);
+    EXPECT_EQ(r.largest_snap, 2.0 - std::nextafter(2.0, 0.0));
     EXPECT_EQ(s.facets.size(), 12u);
     EXPECT_EQ(s.vertices.size(), 8u);
     EXPECT_DOUBLE_EQ(checked(s).total_volume, 8.0);

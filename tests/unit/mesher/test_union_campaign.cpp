@@ -1,0 +1,317 @@
+// Robustness campaign of the surface union (issue 23): seeded random arrangements of the
+// components users make, each meshed end to end. Every arrangement must mesh, with the
+// volume identity fluid + body = box to 1e-12 relative, every control volume closed to 1e-12
+// of its face area, and the union's volume between the largest shell's and the sum of the
+// shells'. A failure prints the seed and the case text (or placement) that reproduces it.
+//
+// 3D: missiles from the recipe (cone, hemisphere or ogive nose; 64 to 512 azimuthal
+// segments, so fin planes fall on body vertices and edges; 3, 4, 6 or 8 tails at rolls of
+// exactly 0, 11.25, 22.5, 30, 45, 60 or 90 deg, mostly uncanted; roots flush with the base,
+// overhanging it or ahead of it; none, two or four canards at 0, +-15 (the actuator's limit)
+// or 7.3 deg), and two copies of a real Cart3D file placed to intersect.
+// 2D: an airfoil with a flap, and circles touching or overlapping at exact angles.
+//
+// Counts: `Campaign.*` runs the CI share (label unit); the DISABLED_ `CampaignSlow.*` tests
+// run ten times as many other seeds (ctest label slow, test_union_campaign_slow).
+#include "common/geometry/checks.hpp"
+#include "common/geometry/surface_io.hpp"
+#include "mesher/build_mesh.hpp"
+#include "mesher/case_geometry.hpp"
+
+#include "tests/support/fpe.hpp"
+#include "tests/support/test_paths.hpp"
+#include "tests/unit/mesher/mesh_case.hpp"
+#include "tests/unit/mesher/mesh_invariants.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <numbers>
+#include <random>
+
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+#include <spdlog/spdlog.h>
+
+using namespace cartwheel;
+
+namespace {
+
+template <class T> const T& pick(std::mt19937_64& rng, const std::vector<T>& options) {
+    return options[std::uniform_int_distribution<std::size_t>(0, options.size() - 1)(rng)];
+}
+
+bool chance(std::mt19937_64& rng, double p) {
+    return std::uniform_real_distribution<>(0, 1)(rng) < p;
+}
+
+/// The [[geometry.part]] of a random missile. The light mix (CI) draws 384 and 512 azimuthal
+/// segments rarely: their nose and base caps make 200-400k triangles, 5-10 s an arrangement.
+std::string random_missile(std::uint64_t seed, bool light) {
+    std::mt19937_64 rng(seed);
+    std::string body;
+    double nose_length = 0.5;
+    const std::string nose = pick<std::string>(rng, {"cone", "hemisphere", "tangent_ogive"});
+    if (nose == "cone") {
+        const double angle = pick<double>(rng, {10.0, 15.0, 20.0});
+        nose_length = 0.5 / std::tan(angle * std::numbers::pi / 180.0);
+        body = fmt::format("nose = \"cone\", half_angle = {}", angle);
+    } else if (nose == "tangent_ogive") {
+        nose_length = pick<double>(rng, {1.5, 2.5});
+        body = fmt::format("nose = \"tangent_ogive\", nose_length = {}", nose_length);
+    } else {
+        body = "nose = \"hemisphere\"";
+    }
+    const double length = pick<double>(rng, {6.0, 8.0, 10.0});
+    const int segments = light ? pick<int>(rng, {64, 64, 64, 64, 96, 96, 96, 128, 128, 128, 128,
+                                                 192, 192, 192, 256, 256, 256, 384, 512})
+                               : pick<int>(rng, {64, 96, 128, 192, 256, 384, 512});
+    body += fmt::format(", length = {}, azimuthal_segments = {}, axial_spacing = 0.5", length,
+                        segments);
+
+    const int tails = pick<int>(rng, {3, 4, 6, 8});
+    const double roll = pick<double>(rng, {0.0, 11.25, 22.5, 30.0, 45.0, 60.0, 90.0});
+    const double cant = chance(rng, 0.75) ? 0.0 : pick<double>(rng, {0.5, 1.0, -1.0});
+    const double root = pick<double>(rng, {0.5, 0.6, 1.0, 1.5});
+    const double tip = std::min(root, pick<double>(rng, {0.3, 0.5, 1.0}));
+    const double span = pick<double>(rng, {0.5, 1.0});
+    const std::string section = pick<std::string>(rng, {"wedged_plate", "double_wedge"});
+    std::string position; // flush with the base by default
+    const int where = std::uniform_int_distribution<>(0, 4)(rng);
+    if (where == 0)
+        position = fmt::format(", root_te_x = {}", length + pick<double>(rng, {0.1, 0.25}));
+    if (where == 1) position = fmt::format(", root_te_x = {}", length - 1.0);
+    const std::string tail_text =
+        fmt::format("count = {}, roll = {}, cant = {}, root_chord = {}, tip_chord = {}, span = {}, "
+                    "section = \"{}\", spacing = 0.25{}",
+                    tails, roll, cant, root, tip, span, section, position);
+
+    const int canards = pick<int>(rng, {0, 0, 2, 4});
+    std::string canard_text = "count = 0";
+    if (canards > 0)
+        canard_text =
+            fmt::format("count = {}, roll = {}, deflection = {}, hinge_x = {}, spacing = 0.125",
+                        canards, pick<double>(rng, {0.0, 45.0}),
+                        pick<double>(rng, {0.0, 15.0, -15.0, 7.3}), std::ceil(nose_length) + 1.0);
+    return fmt::format("[[geometry.part]]\nshape = \"missile\"\nbody = {{ {} }}\n"
+                       "canards = {{ {} }}\ntails = {{ {} }}\n",
+                       body, canard_text, tail_text);
+}
+
+const test::TestDomain missile_domain{"[-6.0, -8.0, -8.0]", "[26.0, 8.0, 8.0]", "[2, 1, 1]"};
+
+/// Meshes `surface` (checked: `report`) in the domain of `c` and checks the invariants;
+/// returns "" or what failed.
+template <int Dim> std::string mesh_and_check(const Case& c, const Surface<Dim>& surface,
+                                              const SurfaceReport& report) {
+    test::FpeTrapsOff traps;
+    double largest = 0.0, sum = 0.0;
+    for (const Shell& s : report.shells) {
+        largest = std::max(largest, s.volume);
+        sum += s.volume;
+    }
+    MeshSummary s;
+    const CartesianMesh<Dim> m = build_cut_cell_mesh(c, surface, MeshOptions{2, {}, 0}, s);
+    const double balance = (s.fluid_volume + s.body_volume - s.box_volume) / s.box_volume;
+    const double closure = test::worst_closure(m);
+    std::string problems;
+    if (const std::string bad = check_mesh(m); !bad.empty())
+        problems += "check_mesh: " + bad + "; ";
+    if (!(std::abs(balance) <= 1e-12)) problems += fmt::format("volume identity {:.3g}; ", balance);
+    if (!(closure <= 1e-12)) problems += fmt::format("closure {:.3g}; ", closure);
+    if (!(s.body_volume >= largest * (1 - 1e-12) && s.body_volume <= sum * (1 + 1e-12)))
+        problems += fmt::format("union volume {} outside [{}, {}]; ", s.body_volume, largest, sum);
+    return problems;
+}
+
+/// Runs `count` missile arrangements from `first_seed`; returns the failures.
+int missile_campaign(std::uint64_t first_seed, int count, bool light) {
+    if (!std::getenv("CAMPAIGN_VERBOSE")) spdlog::set_level(spdlog::level::warn);
+    int failures = 0;
+    const auto start = std::chrono::steady_clock::now();
+    for (int i = 0; i < count; ++i) {
+        const std::uint64_t seed = first_seed + static_cast<std::uint64_t>(i);
+        const std::string part = random_missile(seed, light);
+        std::string what;
+        const auto one = std::chrono::steady_clock::now();
+        try {
+            const Case c = test::mesh_case_3d("campaign_missile", 4, part, missile_domain);
+            test::FpeTrapsOff traps;
+            const CaseSurface<3> placed = assemble_case_surface<3>(c, 0);
+            what = mesh_and_check<3>(c, placed.surface, placed.report);
+        } catch (const std::exception& e) {
+            what = e.what();
+        }
+        if (std::getenv("CAMPAIGN_VERBOSE"))
+            std::printf(
+                "seed %llu: %.3f s\n%s", static_cast<unsigned long long>(seed),
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - one).count(),
+                part.c_str());
+        if (!what.empty()) {
+            ++failures;
+            ADD_FAILURE() << "missile seed " << seed << ": " << what
+                          << "\nto reproduce, mesh this geometry (max_level 4) in the domain lo = "
+                          << missile_domain.lo << ", hi = " << missile_domain.hi
+                          << ", root_cells = " << missile_domain.root_cells << ":\n"
+                          << part;
+        }
+    }
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    std::printf("missile campaign: %d arrangements from seed %llu, %d failures, %.3f s each\n",
+                count, static_cast<unsigned long long>(first_seed), failures, seconds / count);
+    spdlog::set_level(spdlog::level::info);
+    return failures;
+}
+
+/// Two copies of a Cart3D file, the second turned about a random axis by an exact angle and
+/// moved by a fraction of its size, so that they intersect. (Not a quarter of the bullet's
+/// length: two bullets a diameter apart touch along a line, a non-manifold union that the
+/// mesher refuses by name; see the note on issue 23.)
+int cart3d_campaign(std::uint64_t first_seed, int count) {
+    if (!std::getenv("CAMPAIGN_VERBOSE")) spdlog::set_level(spdlog::level::warn);
+    int failures = 0;
+    const std::vector<std::string> files = {"bullet.tri", "bullet-components.tri",
+                                            "ellipsoid-binary-le.lr4.tri"};
+    for (int i = 0; i < count; ++i) {
+        const std::uint64_t seed = first_seed + static_cast<std::uint64_t>(i);
+        std::mt19937_64 rng(seed);
+        const std::string file = pick(rng, files);
+        const double angle = pick<double>(rng, {0.0, 30.0, 45.0, 90.0, 180.0});
+        const int axis = std::uniform_int_distribution<>(0, 2)(rng);
+        const double shift = pick<double>(rng, {0.0, 0.0625, 0.125, 0.2});
+        const int shift_axis = std::uniform_int_distribution<>(0, 2)(rng);
+        const std::string recipe = fmt::format(
+            "{} and a copy turned {} deg about axis {} (about its box centre) and moved by {} "
+            "of its size along axis {}",
+            file, angle, axis, shift, shift_axis);
+        std::string what;
+        try {
+            test::FpeTrapsOff traps;
+            Triangulation a = read_surface(test::shared_dir() / "data/cart3d" / file);
+            Triangulation b = a;
+            for (auto& comp : b.components) comp.name += "_copy";
+            const Bounds<3> box = bounds(a);
+            const Vec3 centre = (box.lo + box.hi) / 2.0;
+            const double size = (box.hi - box.lo).maxCoeff();
+            // Quarter turns exactly (a rounded cos 90 deg would move every vertex by an ulp:
+            // two copies an ulp apart are a different test, see the note on issue 23).
+            Eigen::Matrix3d turn =
+                Eigen::AngleAxisd(angle * std::numbers::pi / 180.0, Vec3::Unit(axis))
+                    .toRotationMatrix();
+            if (std::fmod(angle, 90.0) == 0.0) turn = turn.array().round().matrix();
+            if (angle != 0.0)
+                for (Vec3& v : b.vertices) v = centre + turn * (v - centre);
+            for (Vec3& v : b.vertices) v += shift * size * Vec3::Unit(shift_axis);
+            for (auto& c : b.components) c.tag += 1000;
+            a.append(b);
+            const Vec3 lo = centre - Vec3::Constant(2.0 * size);
+            const Vec3 hi = centre + Vec3::Constant(2.0 * size);
+            const test::TestDomain domain{fmt::format("[{}, {}, {}]", lo.x(), lo.y(), lo.z()),
+                                          fmt::format("[{}, {}, {}]", hi.x(), hi.y(), hi.z()),
+                                          "[1, 1, 1]"};
+            const Case c = test::mesh_case_3d("campaign_cart3d", 6,
+                                              "[[geometry.part]]\nshape = \"sphere\"\n", domain);
+            what = mesh_and_check<3>(c, a, check_surface(a, recipe));
+        } catch (const std::exception& e) {
+            what = e.what();
+        }
+        if (!what.empty()) {
+            ++failures;
+            ADD_FAILURE() << "cart3d seed " << seed << ": " << what << "\n" << recipe;
+        }
+    }
+    spdlog::set_level(spdlog::level::info);
+    return failures;
+}
+
+/// The [[geometry.part]] tables of a random 2D arrangement: an airfoil with an overlapping
+/// flap (deflections of exactly 0 to 45 deg), or two overlapping circles whose centres lie at
+/// an exact angle (their polygons' vertices then fall on each other's edges and vertices).
+std::string random_2d(std::uint64_t seed) {
+    std::mt19937_64 rng(seed);
+    if (chance(rng, 0.5)) {
+        const std::string main = pick<std::string>(rng, {"0012", "2412", "4412"});
+        const double pitch = pick<double>(rng, {0.0, 5.0, 10.0});
+        const double flap = pick<double>(rng, {0.0, 10.0, 20.0, 30.0, 45.0});
+        const double x = pick<double>(rng, {0.8, 0.85, 0.9, 0.95});
+        const double y = pick<double>(rng, {-0.03, -0.01, 0.0});
+        const int points = pick<int>(rng, {65, 129, 257});
+        return fmt::format(
+            "[[geometry.part]]\nshape = \"naca4\"\nname = \"main\"\ndigits = \"{}\"\n"
+            "pitch = {}\npitch_axis = 1.0\npoints_per_side = {}\n"
+            "[[geometry.part]]\nshape = \"naca4\"\nname = \"flap\"\ndigits = \"0012\"\n"
+            "chord = 0.3\nleading_edge = [{}, {}]\npitch = {}\npitch_axis = 0.0\n"
+            "points_per_side = {}\n",
+            main, pitch, points, x, y, flap, points);
+    }
+    const int n = pick<int>(rng, {64, 128, 256, 360});
+    const double rb = pick<double>(rng, {0.25, 0.5});
+    const double d = pick<double>(rng, {0.3, 0.5, 0.6, 0.7});
+    const double angle = pick<double>(rng, {0.0, 22.5, 30.0, 45.0, 90.0, 180.0});
+    const double t = angle * std::numbers::pi / 180.0;
+    return fmt::format("[[geometry.part]]\nshape = \"circle\"\nname = \"a\"\nradius = 0.5\n"
+                       "segments = {}\n"
+                       "[[geometry.part]]\nshape = \"circle\"\nname = \"b\"\nradius = {}\n"
+                       "segments = {}\ncentre = [{:.17g}, {:.17g}]\n",
+                       n, rb, n, d * std::cos(t), d * std::sin(t));
+}
+
+int campaign_2d(std::uint64_t first_seed, int count) {
+    if (!std::getenv("CAMPAIGN_VERBOSE")) spdlog::set_level(spdlog::level::warn);
+    int failures = 0;
+    const auto start = std::chrono::steady_clock::now();
+    for (int i = 0; i < count; ++i) {
+        const std::uint64_t seed = first_seed + static_cast<std::uint64_t>(i);
+        const std::string parts = random_2d(seed);
+        const std::string text = "[case]\nname = \"campaign_2d\"\ndimension = 2\n[geometry]\n"
+                                 "max_level = 7\n" +
+                                 parts +
+                                 "[domain]\nlo = [-4.0, -4.0]\nhi = [4.0, 4.0]\n"
+                                 "root_cells = [1, 1]\n[freestream]\nmach = 0.5\n"
+                                 "[reference]\nlength = 1.0\nmoment_centre = [0.0, 0.0]\n";
+        std::string what;
+        try {
+            const Case c = test::mesh_case("campaign_2d", text);
+            test::FpeTrapsOff traps;
+            const CaseSurface<2> placed = assemble_case_surface<2>(c, 0);
+            what = mesh_and_check<2>(c, placed.surface, placed.report);
+        } catch (const std::exception& e) {
+            what = e.what();
+        }
+        if (!what.empty()) {
+            ++failures;
+            ADD_FAILURE() << "2D seed " << seed << ": " << what << "\ncase:\n" << text;
+        }
+    }
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    std::printf("2D campaign: %d arrangements from seed %llu, %d failures, %.3f s each\n", count,
+                static_cast<unsigned long long>(first_seed), failures, seconds / count);
+    spdlog::set_level(spdlog::level::info);
+    return failures;
+}
+
+/// CAMPAIGN_COUNT overrides the number of arrangements (to reproduce or extend by hand).
+int count_or(int fallback) {
+    const char* text = std::getenv("CAMPAIGN_COUNT");
+    return text ? std::atoi(text) : fallback;
+}
+
+} // namespace
+
+TEST(Campaign, MissileArrangementsMesh) { EXPECT_EQ(missile_campaign(1, count_or(100), true), 0); }
+TEST(Campaign, IntersectingCart3dFilesMesh) { EXPECT_EQ(cart3d_campaign(1, count_or(40)), 0); }
+
+TEST(Campaign, TwoDimensionalArrangementsMesh) { EXPECT_EQ(campaign_2d(1, count_or(1000)), 0); }
+
+TEST(CampaignSlow, DISABLED_MissileArrangementsMesh) {
+    EXPECT_EQ(missile_campaign(100001, count_or(1500), false), 0);
+}
+TEST(CampaignSlow, DISABLED_IntersectingCart3dFilesMesh) {
+    EXPECT_EQ(cart3d_campaign(100001, count_or(400)), 0);
+}
+TEST(CampaignSlow, DISABLED_TwoDimensionalArrangementsMesh) {
+    EXPECT_EQ(campaign_2d(100001, count_or(20000)), 0);
+}
