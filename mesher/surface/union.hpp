@@ -23,9 +23,14 @@
 /// Exactness: all topological decisions are exact (CGAL's exact predicates, and exact
 /// constructions of the intersection points while the split facets are retriangulated). The
 /// new vertices on the intersection curves are then rounded to double, which moves them by
-/// at most half an ulp; every merged group is re-checked with check_surface after rounding
-/// and an InputError is thrown if rounding made it invalid (never seen on the project's
-/// shapes). Input vertices keep their exact coordinates.
+/// at most half an ulp. Where features of the exact union are smaller than that (coincident
+/// fin and body planes: uncanted tails whose trailing edges lie along base spokes), rounding
+/// leaves zero-area triangles or folds; rounding_repair.hpp repairs them, exactly first
+/// (collapses of coincident vertices, flips of zero-area triangles: nothing moves) and, only
+/// if the group still fails check_surface, by snapping new vertices within 8 ulps onto their
+/// neighbours. What was repaired is logged. Every merged group is re-checked with
+/// check_surface and an InputError is thrown if it is still invalid. Input vertices keep their
+/// exact coordinates.
 
 #include "common/geometry/surface.hpp"
 
@@ -36,9 +41,10 @@ namespace cartwheel {
 /// check_surface (closed, consistently outward-oriented shells; overlaps only between shells
 /// with no component in common). Throws InputError if a group's union is not a manifold (two
 /// shells touching along an edge or at a single point), if an input shell self-intersects
-/// near the intersection curve, or if rounding left an invalid surface; the message names the
-/// components. Logs (spdlog::info) what was merged and how long it took. Safe to call with
-/// floating-point traps enabled (they are masked inside CGAL). Does not modify `surface`.
+/// near the intersection curve, or if rounding left an invalid surface the repair could not
+/// mend; the message names the components and what the repair did. Logs (spdlog::info) what was
+/// merged and how long it took. Safe to call with floating-point traps enabled (they are masked
+/// inside CGAL). Does not modify `surface`.
 template <int Dim> Surface<Dim> surface_union(const Surface<Dim>& surface);
 
 } // namespace cartwheel

@@ -304,6 +304,28 @@ int count_or(int fallback) {
 TEST(Campaign, MissileArrangementsMesh) { EXPECT_EQ(missile_campaign(1, count_or(100), true), 0); }
 TEST(Campaign, IntersectingCart3dFilesMesh) { EXPECT_EQ(cart3d_campaign(1, count_or(40)), 0); }
 
+// Two copies of the bullet an ulp or so apart (the copy's vertices are centre + (v - centre),
+// which moves 764 of its 2447 vertices by rounding): nearly every facet of the union is a
+// sliver below round-off; the exact stage of the repair mends it.
+TEST(Campaign, BulletAndItsCopyAnUlpApartMesh) {
+    test::FpeTrapsOff traps;
+    Triangulation a = read_surface(test::shared_dir() / "data/cart3d/bullet.tri");
+    Triangulation b = a;
+    for (auto& comp : b.components) {
+        comp.name += "_copy";
+        comp.tag += 1000;
+    }
+    const Bounds<3> box = bounds(a);
+    const Vec3 centre = (box.lo + box.hi) / 2.0;
+    for (Vec3& v : b.vertices) v = centre + (v - centre);
+    ASSERT_NE(a.vertices, b.vertices);
+    a.append(b);
+    const Case c =
+        test::mesh_case_3d("campaign_bullet_ulp", 5, "[[geometry.part]]\nshape = \"sphere\"\n",
+                           {"[-12.0, -12.0, -12.0]", "[20.0, 20.0, 20.0]", "[1, 1, 1]"});
+    EXPECT_EQ(mesh_and_check<3>(c, a, check_surface(a, "bullet and copy")), "");
+}
+
 TEST(Campaign, TwoDimensionalArrangementsMesh) { EXPECT_EQ(campaign_2d(1, count_or(1000)), 0); }
 
 TEST(CampaignSlow, DISABLED_MissileArrangementsMesh) {
