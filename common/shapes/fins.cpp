@@ -52,7 +52,16 @@ struct FinFrame {
         const FinPlanform& p = spec->planform;
         const double c = chord(sigma);
         const double x_le = root_le_x + p.tip_le_offset * sigma / p.span;
-        return Vec3(x_le + xi * c, 0.0, 0.0) + (spec->root_radius + sigma) * s + eta * c * n;
+        // The trailing edge from its own line, x_te(sigma) = root TE + TE offset * sigma / span:
+        // an unswept one (TE offset exactly 0, the default) is then at one x at every station,
+        // the base's for tails flush with it. (x_le + c can land an ulp aft, which put the
+        // embedded root corner of issue 23's uncanted tails 1.78e-15 behind the base, and left
+        // slivers below round-off in the union.) Bit-identical to x_le + c for RM-1.
+        const double x = xi == 1.0
+                             ? (root_le_x + p.root_chord) +
+                                   (p.tip_le_offset - (p.root_chord - p.tip_chord)) * sigma / p.span
+                             : x_le + xi * c;
+        return Vec3(x, 0.0, 0.0) + (spec->root_radius + sigma) * s + eta * c * n;
     }
 };
 

@@ -136,7 +136,8 @@ int missile_campaign(std::uint64_t first_seed, int count, bool light) {
         std::string what;
         const auto one = std::chrono::steady_clock::now();
         try {
-            const Case c = test::mesh_case_3d("campaign_missile", 4, part, missile_domain);
+            const Case c = test::mesh_case_3d(fmt::format("campaign_missile_{}", first_seed), 4,
+                                              part, missile_domain);
             test::FpeTrapsOff traps;
             const CaseSurface<3> placed = assemble_case_surface<3>(c, 0);
             what = mesh_and_check<3>(c, placed.surface, placed.report);
@@ -211,7 +212,7 @@ int cart3d_campaign(std::uint64_t first_seed, int count) {
             const test::TestDomain domain{fmt::format("[{}, {}, {}]", lo.x(), lo.y(), lo.z()),
                                           fmt::format("[{}, {}, {}]", hi.x(), hi.y(), hi.z()),
                                           "[1, 1, 1]"};
-            const Case c = test::mesh_case_3d("campaign_cart3d", 6,
+            const Case c = test::mesh_case_3d(fmt::format("campaign_cart3d_{}", first_seed), 6,
                                               "[[geometry.part]]\nshape = \"sphere\"\n", domain);
             what = mesh_and_check<3>(c, a, check_surface(a, recipe));
         } catch (const std::exception& e) {
@@ -273,7 +274,7 @@ int campaign_2d(std::uint64_t first_seed, int count) {
                                  "[reference]\nlength = 1.0\nmoment_centre = [0.0, 0.0]\n";
         std::string what;
         try {
-            const Case c = test::mesh_case("campaign_2d", text);
+            const Case c = test::mesh_case(fmt::format("campaign_2d_{}", first_seed), text);
             test::FpeTrapsOff traps;
             const CaseSurface<2> placed = assemble_case_surface<2>(c, 0);
             what = mesh_and_check<2>(c, placed.surface, placed.report);

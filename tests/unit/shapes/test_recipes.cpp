@@ -172,13 +172,24 @@ TEST(Recipes, FinsMayOverhangTheBaseAndRoundOffIsNoOvershoot) {
     const Triangulation overhang =
         build_surface_3d(recipe_from("shape = 'missile'\n[tails]\nroot_le_x = 19\n"));
     EXPECT_EQ(overhang.components.size(), 7u);
-    // Issue 23: the embedded trailing edge of these uncanted tails is computed as x_le + chord
-    // = 10 + 1.78e-15, one ulp past a base at 10; that is round-off, not an overshoot.
+    // Issue 23: the embedded trailing edge of these uncanted tails, computed as x_le + chord,
+    // was 10 + 1.78e-15, an ulp past the base; it is now on the trailing-edge line, at the base.
     const ShapeRecipe r = recipe_from("shape = 'missile'\nbody = { length = 10 }\n"
                                       "tails = { root_chord = 0.6, tip_chord = 0.3, cant = 0 }\n");
     const Triangulation t = build_surface_3d(r);
     double aft = -1e300;
     for (const Vec3& v : t.vertices) aft = std::max(aft, v.x());
-    EXPECT_GT(aft, 10.0);
-    EXPECT_LT(aft, 10.0 + 1e-14);
+    EXPECT_EQ(aft, 10.0);
+    // Axial comparisons allow round-off: an embedded root corner 1e-15 ahead of the shoulder
+    // (x = 0.5 for the hemisphere) is on the cylinder; 1e-6 ahead is not.
+    MissileSpec m = rm1_missile();
+    m.canards.surface.count = 0;
+    m.tails.cant = 0.0;
+    const double embedded_le = m.tails.surface.planform.tip_le_offset *
+                               m.tails.surface.embed_depth / m.tails.surface.planform.span;
+    m.tails.root_le_x = 0.5 + embedded_le - 1e-15;
+    EXPECT_FALSE(missile_root_problem(m).has_value()) << *missile_root_problem(m);
+    m.tails.root_le_x = 0.5 + embedded_le - 1e-6;
+    ASSERT_TRUE(missile_root_problem(m).has_value());
+    EXPECT_THAT(*missile_root_problem(m), HasSubstr("ahead of the cylinder part"));
 }
