@@ -27,3 +27,7 @@ add_dependencies(test_pipeline_revolution mesher remap)
 cartwheel_add_test(NAME test_pipeline_solve SOURCES test_pipeline_solve.cpp
                    LABELS unit TIMEOUT 1800 LIBRARIES cartwheel_pipeline_harness)
 add_dependencies(test_pipeline_solve mesher remap solver)
+
+# The mesher on geometries whose surface union needs the rounding repair (issue 23).
+cartwheel_add_test(NAME test_cli_union SOURCES test_cli_union.cpp LABELS unit)
+add_dependencies(test_cli_union mesher)
