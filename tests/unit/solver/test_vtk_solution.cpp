@@ -7,22 +7,27 @@
 #include "solver/output/vtk_series.hpp"
 #include "solver/output/vtk_solution.hpp"
 #include "solver/steady/steady_solver.hpp"
+#include "solver/unsteady/unsteady_solver.hpp"
 #include "tests/support/fpe.hpp"
 #include "tests/unit/solver/solver_case.hpp"
 
 #include <gtest/gtest.h>
 
+#include <vtkCell.h>
 #include <vtkCellData.h>
 #include <vtkDataArray.h>
 #include <vtkNew.h>
 #include <vtkPolyData.h>
 #include <vtkSmartPointer.h>
 #include <vtkUnstructuredGrid.h>
+#include <vtkXMLDataElement.h>
+#include <vtkXMLDataParser.h>
 #include <vtkXMLPolyDataReader.h>
 #include <vtkXMLUnstructuredGridReader.h>
 
 #include <cmath>
 #include <fstream>
+#include <numbers>
 #include <regex>
 #include <sstream>
 
@@ -322,6 +327,95 @@ TEST(VtkSolution, SnapshotSeriesOfASteadyRun) {
     for (vtkIdType i = 0; i < last->GetNumberOfCells(); ++i)
         largest = std::max(largest, std::abs(last->GetCellData()->GetArray("cp")->GetTuple1(i)));
     EXPECT_GT(largest, 1e-3);
+}
+
+/// The (timestep, file) entries of a .pvd, read with VTK's XML parser.
+std::vector<std::pair<double, std::string>> pvd_entries(const std::filesystem::path& path) {
+    vtkNew<vtkXMLDataParser> parser;
+    parser->SetFileName(path.c_str());
+    EXPECT_EQ(parser->Parse(), 1) << path;
+    std::vector<std::pair<double, std::string>> entries;
+    vtkXMLDataElement* root = parser->GetRootElement();
+    if (!root) return entries;
+    vtkXMLDataElement* collection = root->FindNestedElementWithName("Collection");
+    if (!collection) return entries;
+    for (int k = 0; k < collection->GetNumberOfNestedElements(); ++k) {
+        vtkXMLDataElement* set = collection->GetNestedElement(k);
+        double t = 0.0;
+        set->GetScalarAttribute("timestep", t);
+        entries.emplace_back(t, set->GetAttribute("file"));
+    }
+    return entries;
+}
+
+TEST(VtkSolution, DualTimeSeriesAtPhysicalTimesInTheInertialFrame) {
+    // The circle case's box pitching 20 deg about (0.3, 0.2): snapshots every 3 of 9 steps.
+    const std::string name = "dual-series";
+    const Case c = solver_case("vtk_" + name, R"(
+[case]
+name = "dual-series"
+dimension = 2
+[geometry]
+max_level = 5
+[[geometry.part]]
+shape = "circle"
+radius = 0.3
+segments = 96
+[domain]
+lo = [-1.0, -1.0]
+hi = [1.0, 1.0]
+root_cells = [1, 1]
+base_level = 3
+[freestream]
+mach = 0.6
+alpha_deg = 10.0
+temperature_k = 288.15
+[reference]
+length = 1.0
+length_m = 1.0
+moment_centre = [0.0, 0.0]
+[motion.pitching]
+amplitude_deg = 20.0
+reduced_frequency = 0.5
+pitch_point = [0.3, 0.2]
+[time]
+mode = "unsteady"
+steps_per_cycle = 36
+steps = 9
+inner_cycles = 5
+[output]
+vtk_every = 3
+)");
+    const CartesianMesh<2> mesh = mesh_of<2>(c);
+    const auto dir = test::scratch_dir("vtk_dual_series");
+    UnsteadyOptions<2> run;
+    run.output_folder = dir;
+    solve_unsteady<2>(c, mesh, run, nullptr);
+
+    test::FpeTrapsOff traps;
+    const auto entries = pvd_entries(dir / "solution.pvd");
+    ASSERT_EQ(entries.size(), 3u); // steps 3, 6 and 9 (the final snapshot is step 9's)
+    const double dt_s = c.time.dt_s.value();
+    const PitchingMotion& pitch = c.motion.pitching->motion;
+    for (std::size_t k = 0; k < entries.size(); ++k) {
+        const double t = 3.0 * static_cast<double>(k + 1) * dt_s;
+        EXPECT_NEAR(entries[k].first, t, 1e-12 * t) << entries[k].second;
+        const auto grid = read_vtu(dir / entries[k].second);
+        ASSERT_EQ(grid->GetNumberOfCells(), static_cast<vtkIdType>(mesh.cell_count()));
+        EXPECT_EQ(grid->GetCell(0)->GetCellType(), VTK_QUAD); // placed cells are quads
+        // The box's corner (1, 1) where the pitching has put it: nose up turns the plane
+        // clockwise about the pitch point.
+        const double a = pitch.alpha_deg(t) * std::numbers::pi / 180.0;
+        const double x = 0.3 + std::cos(a) * 0.7 + std::sin(a) * 0.8;
+        const double y = 0.2 - std::sin(a) * 0.7 + std::cos(a) * 0.8;
+        double nearest = 1e9;
+        for (vtkIdType i = 0; i < grid->GetNumberOfPoints(); ++i) {
+            double p[3];
+            grid->GetPoint(i, p);
+            nearest = std::min(nearest, std::hypot(p[0] - x, p[1] - y));
+        }
+        EXPECT_LT(nearest, 1e-12) << entries[k].second;
+    }
 }
 
 TEST(VtkSolution, VolumeAndSurfaceSwitchOff) {
