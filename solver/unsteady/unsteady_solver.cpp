@@ -61,8 +61,9 @@ std::vector<std::string> history_columns(int dim) {
 }
 
 const std::vector<std::string> steps_columns{
-    "step",   "time_nd", "inner_cycles",      "orders",
-    "wall_s", "remap_s", "positivity_guards", "remap_defect"};
+    "step",          "time_nd",       "inner_cycles",      "orders",
+    "wall_s",        "remap_s",       "positivity_guards", "remap_defect",
+    "remap_rho_max", "remap_rho_min", "remap_mixed"};
 
 ForceMoment turned(const Eigen::Matrix3d& frame, const ForceMoment& l) {
     ForceMoment out;
@@ -392,6 +393,7 @@ UnsteadyReport run_dual_time(const Case& c, const CartesianMesh<Dim>* single_mes
             }
             const auto step_start = Clock::now();
             double remap_seconds = 0.0, remap_defect = 0.0;
+            double remap_rho_max = 1.0, remap_rho_min = 1.0, remap_mixed = 0.0;
             bool remapped = false;
             // 0. A new mesh for step n+1: carry Q^n and Q^{n-1} onto it.
             if (plan && plan->mesh_of(step + 1) != stage->stem) {
@@ -406,8 +408,12 @@ UnsteadyReport run_dual_time(const Case& c, const CartesianMesh<Dim>* single_mes
                 RemapReport rr;
                 rr.step = step + 1;
                 RemapRecord<Dim> record;
-                now.q = remap_states<Dim>(next.op, from.fine(), from_volume, to->session->fine(),
-                                          to->mesh->volume, now.q, record);
+                // Carried into temporaries and swapped in with the stage, so that a failure
+                // leaves the last finished step's state and mesh together for the restart.
+                std::vector<Conserved<Dim>> q_now =
+                    remap_states<Dim>(next.op, from.fine(), from_volume, to->session->fine(),
+                                      to->mesh->volume, now.q, record);
+                std::vector<Conserved<Dim>> q_before;
                 rr.relative_defect = record.relative_defect;
                 for (int e = 0; e < Dim + 2; ++e)
                     rr.change[static_cast<std::size_t>(e)] = record.after[e] - record.before[e];
@@ -415,21 +421,27 @@ UnsteadyReport run_dual_time(const Case& c, const CartesianMesh<Dim>* single_mes
                 rr.smallest_density_ratio = record.smallest_density_ratio;
                 rr.non_physical = record.non_physical;
                 rr.redistributed = record.redistributed;
-                if (before.present()) {
-                    if (c.time.after_remap == TimeSettings::AfterRemap::bdf1) {
-                        before = TimeLevel<Dim>{};
-                    } else {
-                        RemapRecord<Dim> earlier;
-                        before.q = remap_states<Dim>(next.op, from.fine(), from_volume,
-                                                     to->session->fine(), to->mesh->volume,
-                                                     before.q, earlier);
-                        rr.non_physical += earlier.non_physical;
-                    }
+                const bool keep_before =
+                    before.present() && c.time.after_remap == TimeSettings::AfterRemap::bdf2;
+                if (keep_before) {
+                    RemapRecord<Dim> earlier;
+                    q_before =
+                        remap_states<Dim>(next.op, from.fine(), from_volume, to->session->fine(),
+                                          to->mesh->volume, before.q, earlier);
+                    rr.non_physical += earlier.non_physical;
                 }
                 stage = std::move(to);
+                now.q = std::move(q_now);
+                if (keep_before)
+                    before.q = std::move(q_before);
+                else
+                    before = TimeLevel<Dim>{}; // BDF1 on this step
                 rr.seconds = seconds_since(step_start);
                 remap_seconds = rr.seconds;
                 remap_defect = rr.relative_defect;
+                remap_rho_max = rr.largest_density_ratio;
+                remap_rho_min = rr.smallest_density_ratio;
+                remap_mixed = static_cast<double>(rr.redistributed);
                 remapped = true;
                 spdlog::debug("step {}: remapped onto {}: density {:.4g} to {:.4g} of the source "
                               "field's extremes ({} non-physical), {} neighbourhoods mixed "
@@ -567,10 +579,11 @@ UnsteadyReport run_dual_time(const Case& c, const CartesianMesh<Dim>* single_mes
                                report.coefficient_names);
 
             sr.seconds = seconds_since(step_start);
-            steps_table.add_row(
-                {static_cast<double>(step), sr.time_nd, static_cast<double>(sr.inner_cycles),
-                 sr.orders, sr.seconds, remap_seconds,
-                 static_cast<double>(mg.positivity_guards() - guards_before), remap_defect});
+            steps_table.add_row({static_cast<double>(step), sr.time_nd,
+                                 static_cast<double>(sr.inner_cycles), sr.orders, sr.seconds,
+                                 remap_seconds,
+                                 static_cast<double>(mg.positivity_guards() - guards_before),
+                                 remap_defect, remap_rho_max, remap_rho_min, remap_mixed});
             report.step_reports.push_back(sr);
             if (st.snapshots->due(step)) {
                 const PointPlacement place =
