@@ -82,11 +82,9 @@ template <int Dim> class LevelResidual {
     /// What the domain boundaries see from now on (the freestream turns in the body frame of a
     /// rolling or pitching domain).
     void set_boundary(const BoundaryData<Dim>& boundary) { m_boundary = boundary; }
-    const BoundaryData<Dim>& boundary() const { return m_boundary; }
     /// The swept volume rates of this level's pieces from now on (empty: at rest). Throws
     /// std::invalid_argument if the sizes do not match the level.
     void set_face_motion(FaceMotion<Dim> motion);
-    const FaceMotion<Dim>& face_motion() const { return m_motion; }
     const Gas& gas() const { return m_gas; }
     const SpatialScheme& scheme() const { return m_scheme; }
 

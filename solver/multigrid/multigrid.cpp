@@ -55,12 +55,6 @@ Multigrid<Dim>::Multigrid(const std::vector<FlowLevel<Dim>>& levels, const Gas& 
 
 template <int Dim> Multigrid<Dim>::~Multigrid() = default;
 
-template <int Dim> bool Multigrid<Dim>::physical(const State& q) const {
-    if (!(q[0] > 0.0)) return false;
-    const double kinetic = 0.5 * q.template segment<Dim>(1).squaredNorm() / q[0];
-    return q[Dim + 1] - kinetic > 0.0;
-}
-
 template <int Dim>
 void Multigrid<Dim>::set_physical_time(double coefficient, std::vector<State> fine_source) {
     if (!(coefficient >= 0.0) ||
@@ -116,7 +110,7 @@ template <int Dim> void Multigrid<Dim>::smooth(std::size_t k) {
             const State next =
                 c > 0.0 ? State((L.q_start[i] - tau * rate) / (1.0 + tau * c * volume[i]))
                         : State(L.q_start[i] - tau * rate);
-            if (physical(next)) {
+            if (is_physical<Dim>(next)) {
                 L.q[i] = next;
             } else {
                 L.q[i] = L.q_start[i];
@@ -217,7 +211,7 @@ template <int Dim> void Multigrid<Dim>::correct_from_coarse(std::size_t k) {
     tbb::combinable<std::size_t> rejected([] { return std::size_t{0}; });
     for_cells(n, [&](std::size_t i) {
         const State next = L.q[i] + (smoothed ? correction[i] : injected(i));
-        if (physical(next))
+        if (is_physical<Dim>(next))
             L.q[i] = next;
         else
             ++rejected.local();

@@ -141,7 +141,6 @@ template <int Dim> class Multigrid {
     /// Level k adds the correction of level k+1 (q - q_restricted there, injected and
     /// damped), smoothed if the settings ask for it; counts the corrections it drops.
     void correct_from_coarse(std::size_t k);
-    bool physical(const State& q) const;
     /// r += forcing (if the level is forced) + c V q (if dual time): R* of the level from R.
     void add_forcing_and_time_term(Level& L, const std::vector<State>& q, std::vector<State>& r);
 

@@ -19,10 +19,6 @@ std::string bytes_text(const std::vector<std::byte>& b) {
     return std::string(reinterpret_cast<const char*>(b.data()), b.size());
 }
 
-} // namespace
-
-namespace {
-
 template <int Dim> std::vector<double> flattened(const std::vector<Conserved<Dim>>& state) {
     constexpr int n = Dim + 2;
     std::vector<double> flat(state.size() * n);

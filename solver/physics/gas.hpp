@@ -63,6 +63,16 @@ struct Gas {
     }
 };
 
+/// The internal energy per unit volume rho E - rho |u|^2 / 2 of a conserved state (p / (gamma-1)).
+template <int Dim> double internal_energy(const Conserved<Dim>& q) {
+    return q[Dim + 1] - 0.5 * q.template segment<Dim>(1).squaredNorm() / q[0];
+}
+
+/// True if `q` has a positive density and a positive pressure (any gamma).
+template <int Dim> bool is_physical(const Conserved<Dim>& q) {
+    return q[0] > 0.0 && internal_energy<Dim>(q) > 0.0;
+}
+
 /// The freestream state for Mach number `mach` along the unit vector `direction`.
 template <int Dim>
 Primitive<Dim> freestream_state(const Gas& gas, double mach, const Vec<Dim>& direction) {

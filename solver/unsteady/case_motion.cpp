@@ -48,8 +48,7 @@ template <int Dim>
 CaseMotion<Dim>::CaseMotion(const Case& c, const std::vector<Component>& components)
     : m_case(c), m_canard(components.size(), 0), m_pitching(components.size(), 0) {
     const MotionSettings& m = c.motion;
-    m_moving = m.time_dependent();
-    if (m_moving && !c.time_scale)
+    if (m.time_dependent() && !c.time_scale)
         throw InputError(c.info.file.string() +
                          ": a moving case needs the time scale (freestream speed of sound or "
                          "temperature, and reference.length_m)");

@@ -52,15 +52,12 @@ template <int Dim> class CaseMotion {
     MotionState<Dim> at(double t, double dt = 0.0) const;
     /// Seconds per solver time unit (1 if the case has no time scale: nothing moves then).
     double seconds_per_unit() const { return m_seconds_per_unit; }
-    /// True if the domain or a component moves.
-    bool moving() const { return m_moving; }
 
   private:
     const Case& m_case;
     std::vector<int> m_canard;   ///< per mesh component: 1 if it is a canard
     std::vector<int> m_pitching; ///< per mesh component: 1 if it pitches relative to the mesh
     double m_seconds_per_unit = 1.0;
-    bool m_moving = false;
 };
 
 /// The state `q` (conserved, momentum in the body axes of time level a) with its momentum turned

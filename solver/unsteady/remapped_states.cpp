@@ -24,16 +24,6 @@ template <int Dim> Conserved<Dim> compensated_totals(const std::vector<double>& 
     return sum + carry;
 }
 
-template <int Dim> bool physical(const Conserved<Dim>& q) {
-    if (!(q[0] > 0.0)) return false;
-    return q[Dim + 1] - 0.5 * q.template segment<Dim>(1).squaredNorm() / q[0] > 0.0;
-}
-
-/// Pressure of a conserved state (gamma 1.4: only compared with its neighbours').
-template <int Dim> double pressure_of(const Conserved<Dim>& q) {
-    return 0.4 * (q[Dim + 1] - 0.5 * q.template segment<Dim>(1).squaredNorm() / q[0]);
-}
-
 /// Mixes the face neighbourhood of every extreme or non-physical control volume (see
 /// remap_states); returns the number of mixings.
 template <int Dim>
@@ -68,9 +58,9 @@ std::size_t redistribute_extremes(const FlowLevel<Dim>& level, std::vector<Conse
                 volume += level.volume[neighbour[k]];
             }
             const Conserved<Dim> mean = content / volume;
-            const bool extreme = !physical<Dim>(q[i]) || !within(q[i][0], mean[0]) ||
-                                 !within(pressure_of<Dim>(q[i]), pressure_of<Dim>(mean));
-            if (!extreme || !physical<Dim>(mean)) continue;
+            const bool extreme = !is_physical<Dim>(q[i]) || !within(q[i][0], mean[0]) ||
+                                 !within(internal_energy<Dim>(q[i]), internal_energy<Dim>(mean));
+            if (!extreme || !is_physical<Dim>(mean)) continue;
             q[i] = mean;
             for (std::size_t k = first[i]; k < first[i + 1]; ++k) q[neighbour[k]] = mean;
             ++this_sweep;
@@ -131,7 +121,7 @@ remap_states(const RemapOperator& op, const FlowLevel<Dim>& from,
     for (const auto& state : out) {
         out_max = std::max(out_max, state[0]);
         out_min = std::min(out_min, state[0]);
-        record.non_physical += physical<Dim>(state) ? 0 : 1;
+        record.non_physical += is_physical<Dim>(state) ? 0 : 1;
     }
     record.largest_density_ratio = rho_max > 0.0 ? out_max / rho_max : 1.0;
     record.smallest_density_ratio = rho_min > 0.0 ? out_min / rho_min : 1.0;

@@ -32,9 +32,9 @@ std::vector<Conserved<Dim>> states_of_control_volumes(const FlowLevel<Dim>& fine
 template <int Dim>
 Conserved<Dim> conserved_totals(const FlowLevel<Dim>& level, const std::vector<Conserved<Dim>>& q);
 
-/// The factor by which a remapped control volume's density or pressure may stand above or below
-/// the volume-weighted mean of its face neighbourhood before it is redistributed (see
-/// remap_states).
+/// The factor by which a remapped control volume's density or pressure (its internal energy per
+/// volume, p / (gamma - 1)) may stand above or below the volume-weighted mean of its face
+/// neighbourhood before it is redistributed (see remap_states).
 inline constexpr double remap_extreme_ratio = 2.0;
 
 /// What a remap of one state did.
@@ -60,11 +60,12 @@ template <int Dim> struct RemapRecord {
 /// step doubles its density, and one that grows from a sliver starts near vacuum (AGARD CT5
 /// with 72 steps a cycle moves the trailing edge 2.4 surface cells a step: densities from 2e-5
 /// to 19 times the freestream's came out of a uniform flow). So every control volume whose
-/// density or pressure lies outside [1/r, r] times the volume-weighted mean of itself and its
-/// face neighbours (r = remap_extreme_ratio), or which is non-physical, has that neighbourhood
-/// mixed: every member takes the neighbourhood's mean conserved state. Each mixing keeps the
-/// totals exactly; the volumes are visited in index order, up to 4 sweeps. The smallest and
-/// largest density ratios are those of the operator's output, before mixing.
+/// density or internal energy (pressure over gamma - 1) lies outside [1/r, r] times the
+/// volume-weighted mean of itself and its face neighbours (r = remap_extreme_ratio), or which is
+/// non-physical, has that neighbourhood mixed: every member takes the neighbourhood's mean
+/// conserved state. Each mixing keeps the totals exactly; the volumes are visited in index order,
+/// up to 4 sweeps. The smallest and largest density ratios are those of the operator's output,
+/// before mixing.
 template <int Dim> std::vector<Conserved<Dim>>
 remap_states(const RemapOperator& op, const FlowLevel<Dim>& from,
              const std::vector<double>& from_cell_volume, const FlowLevel<Dim>& to,

@@ -80,11 +80,6 @@ template <int Dim> struct TimeLevel {
     bool present() const { return !q.empty(); }
 };
 
-template <int Dim> bool physical(const Conserved<Dim>& q) {
-    if (!(q[0] > 0.0)) return false;
-    return q[Dim + 1] - 0.5 * q.template segment<Dim>(1).squaredNorm() / q[0] > 0.0;
-}
-
 /// One mesh of the run and what is built on it.
 template <int Dim> struct Stage {
     std::string stem; ///< its plan stem ("" for a single-mesh run)
@@ -281,7 +276,6 @@ UnsteadyReport run_dual_time(const Case& c, const CartesianMesh<Dim>* single_mes
     } else {
         stage = make_stage("", options.mesh_id, single_mesh, nullptr, step);
     }
-    report.levels = stage->session->levels().size();
     const std::vector<Component> components = stage->mesh->components;
     const bool rolling = Dim == 3 && c.motion.roll.has_value();
     forces = std::make_unique<CsvTable>(
@@ -415,8 +409,6 @@ UnsteadyReport run_dual_time(const Case& c, const CartesianMesh<Dim>* single_mes
                                       to->mesh->volume, now.q, record);
                 std::vector<Conserved<Dim>> q_before;
                 rr.relative_defect = record.relative_defect;
-                for (int e = 0; e < Dim + 2; ++e)
-                    rr.change[static_cast<std::size_t>(e)] = record.after[e] - record.before[e];
                 rr.largest_density_ratio = record.largest_density_ratio;
                 rr.smallest_density_ratio = record.smallest_density_ratio;
                 rr.non_physical = record.non_physical;
@@ -493,7 +485,7 @@ UnsteadyReport run_dual_time(const Case& c, const CartesianMesh<Dim>* single_mes
                 !remapped)
                 for (std::size_t i = 0; i < q.size(); ++i) {
                     const Conserved<Dim> guess = 2.0 * q_n[i] - q_nm1[i];
-                    if (physical<Dim>(guess)) q[i] = guess;
+                    if (is_physical<Dim>(guess)) q[i] = guess;
                 }
             const std::size_t guards_before = mg.positivity_guards();
             StepReport sr;

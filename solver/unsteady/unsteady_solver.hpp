@@ -65,9 +65,8 @@ template <int Dim> struct UnsteadyOptions {
 
 /// What one remap did (premeshed runs).
 struct RemapReport {
-    std::int64_t step = 0;          ///< the step whose mesh the state was carried onto
-    double relative_defect = 0.0;   ///< largest |change of a total| / sum V |Q| over variables
-    std::array<double, 5> change{}; ///< change of the totals of mass, momentum (x, y[, z]), energy
+    std::int64_t step = 0;        ///< the step whose mesh the state was carried onto
+    double relative_defect = 0.0; ///< largest |change of a total| / sum V |Q| over variables
     double largest_density_ratio = 1.0;
     double smallest_density_ratio = 1.0;
     std::size_t non_physical = 0;  ///< control volumes non-physical after the operator
@@ -104,7 +103,6 @@ struct UnsteadyReport {
     PeriodicReport periodicity;
     bool interrupted = false;
     double seconds = 0.0;
-    std::size_t levels = 0;
 };
 
 /// Runs the dual-time solve of `c` on `mesh` (see the file comment). `final_state`, if given,
