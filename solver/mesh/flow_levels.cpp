@@ -5,6 +5,7 @@
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <numeric>
@@ -180,14 +181,66 @@ template <int Dim> FlowLevel<Dim> coarse_level(const FlowLevel<Dim>& fine,
     return level;
 }
 
-/// The coarse levels over a merged fine level: the mesher's parent maps, applied to each merged
-/// volume's representative, with the coarse cells that keep children renumbered in order and
-/// their volumes summed from them.
-template <int Dim> void add_coarse_levels_over_merged(const CartesianMesh<Dim>& mesh, int count,
-                                                      const CellMerging& merging,
-                                                      std::vector<FlowLevel<Dim>>& levels) {
-    // Per cell of the last level built: its index in the mesher's numbering of that level.
-    std::vector<std::int32_t> stored_index = merging.representative;
+/// The signed dominant axis of an area vector, as a bit: 1 << (2 k) for +e_k, 1 << (2 k + 1)
+/// for -e_k.
+template <int Dim> unsigned facing_bit(const Vec<Dim>& area) {
+    int axis = 0;
+    for (int k = 1; k < Dim; ++k)
+        if (std::abs(area[k]) > std::abs(area[axis])) axis = k;
+    return 1u << (2 * axis + (area[axis] < 0.0 ? 1 : 0));
+}
+
+/// Per coarse cell of `parent` (`coarse_count` of them): whether it joins the flow on the two
+/// sides of a thin wall, i.e. one of its cells has a wall piece facing +e_k and another cell
+/// one facing -e_k. The mesher's agglomeration splits a group into its face-connected parts,
+/// but the two sides of a thin wall that does not lie on a grid line (a pitched airfoil's
+/// trailing edge, a canard's edges) stay connected around the wall's edge inside a coarse
+/// box. Such a coarse cell averages the two sides into one state and its prolongation gives
+/// both the same correction: AGARD CT5's pitched meshes stalled with 5 or more levels (0.4
+/// orders in 150 W-cycles, thousands of positivity guards) and converge with them kept
+/// apart. One cell with both facings (the trailing edge's tip) alone does not count.
+template <int Dim> std::vector<bool> joins_two_sides(const FlowLevel<Dim>& below,
+                                                     const std::vector<std::int32_t>& parent,
+                                                     std::size_t coarse_count) {
+    std::vector<unsigned> facings(below.cell_count(), 0u);
+    for (std::size_t w = 0; w < below.wall_count(); ++w)
+        facings[static_cast<std::size_t>(below.wall_cell[w])] |= facing_bit(below.wall_area[w]);
+    // Per coarse cell and signed axis: how many of its cells face that way.
+    std::vector<std::array<std::uint32_t, 2 * Dim>> count(coarse_count);
+    for (auto& c : count) c.fill(0);
+    for (std::size_t i = 0; i < facings.size(); ++i)
+        for (int b = 0; b < 2 * Dim; ++b)
+            count[static_cast<std::size_t>(parent[i])][static_cast<std::size_t>(b)] +=
+                facings[i] >> b & 1u;
+    // Per coarse cell and axis: how many of its cells face both ways themselves.
+    std::vector<std::array<std::uint32_t, Dim>> both(coarse_count);
+    for (auto& c : both) c.fill(0);
+    for (std::size_t i = 0; i < facings.size(); ++i)
+        for (int k = 0; k < Dim; ++k)
+            both[static_cast<std::size_t>(parent[i])][static_cast<std::size_t>(k)] +=
+                facings[i] >> (2 * k) & facings[i] >> (2 * k + 1) & 1u;
+    std::vector<bool> joins(coarse_count, false);
+    for (std::size_t p = 0; p < coarse_count; ++p)
+        for (std::size_t k = 0; k < static_cast<std::size_t>(Dim); ++k) {
+            const std::uint32_t plus = count[p][2 * k], minus = count[p][2 * k + 1];
+            // Two different cells face the two ways, unless one cell alone faces both.
+            if (plus > 0 && minus > 0 && !(plus == 1 && minus == 1 && both[p][k] == 1))
+                joins[p] = true;
+        }
+    return joins;
+}
+
+/// The coarse levels: the mesher's parent maps, applied to each fine control volume's
+/// representative (`stored_index`: its cell in the mesher's numbering; the identity without
+/// merging), with the coarse cells that keep children renumbered in order and their volumes
+/// summed from them. A coarse cell that joins the two sides of a thin wall (joins_two_sides)
+/// is not formed: its cells stay apart, one coarse cell each, and are grouped again by their
+/// parents at the next level. Without merging or such cells the maps and volumes are the
+/// mesher's, bit for bit.
+template <int Dim> void add_coarse_levels(const CartesianMesh<Dim>& mesh, int count,
+                                          std::vector<std::int32_t> stored_index,
+                                          std::vector<FlowLevel<Dim>>& levels) {
+    std::size_t kept_apart = 0;
     for (int k = 1; k < count; ++k) {
         const auto& stored_parent = mesh.parent[static_cast<std::size_t>(k - 1)];
         const std::size_t stored_cells = mesh.coarse_volume[static_cast<std::size_t>(k - 1)].size();
@@ -204,16 +257,35 @@ template <int Dim> void add_coarse_levels_over_merged(const CartesianMesh<Dim>& 
                 next_stored.push_back(static_cast<std::int32_t>(p));
             }
         std::vector<std::int32_t> parent(below.cell_count());
-        std::vector<double> volume(next_stored.size(), 0.0);
-        for (std::size_t i = 0; i < below.cell_count(); ++i) {
+        for (std::size_t i = 0; i < below.cell_count(); ++i)
             parent[i] = renumbered[stored_parent_of(i)];
-            volume[static_cast<std::size_t>(parent[i])] += below.volume[i];
+        const std::vector<bool> joins = joins_two_sides(below, parent, next_stored.size());
+        std::vector<bool> first_seen(next_stored.size(), false);
+        for (std::size_t i = 0; i < below.cell_count(); ++i) {
+            const auto p = static_cast<std::size_t>(parent[i]);
+            if (!joins[p]) continue;
+            if (!first_seen[p]) { // the first cell keeps the coarse cell, the others get their own
+                first_seen[p] = true;
+                continue;
+            }
+            parent[i] = static_cast<std::int32_t>(next_stored.size());
+            next_stored.push_back(next_stored[p]);
+            ++kept_apart;
         }
+        std::vector<double> volume(next_stored.size(), 0.0);
+        for (std::size_t i = 0; i < below.cell_count(); ++i)
+            volume[static_cast<std::size_t>(parent[i])] += below.volume[i];
+        // A level that barely coarsens (agglomeration stalls where siblings are already merged
+        // or cut apart) costs a W-cycle more than it gives: stop there.
         if (static_cast<double>(volume.size()) > max_coarsening_ratio * below.cell_count()) break;
         below.parent = parent;
         levels.push_back(coarse_level(below, parent, volume));
         stored_index = std::move(next_stored);
     }
+    if (kept_apart > 0)
+        spdlog::debug("multigrid: {} cells kept apart from coarse cells that would join the two "
+                      "sides of a thin wall",
+                      kept_apart);
 }
 
 } // namespace
@@ -234,21 +306,13 @@ make_flow_levels(const CartesianMesh<Dim>& mesh, int max_levels, double merge_fr
                      mesh.cell_count() - merging.merged_cells, merging.small_volumes);
         if (merging.merged_cells > 0) {
             levels.front() = merge_cells(std::move(levels.front()), merging);
-            add_coarse_levels_over_merged(mesh, count, merging, levels);
+            add_coarse_levels(mesh, count, merging.representative, levels);
             return levels;
         }
     }
-    for (int k = 1; k < count; ++k) {
-        // A level that barely coarsens (agglomeration stalls where siblings are already merged
-        // or cut apart) costs a W-cycle more than it gives: stop there.
-        const std::size_t coarse_cells = mesh.coarse_volume[static_cast<std::size_t>(k - 1)].size();
-        if (static_cast<double>(coarse_cells) > max_coarsening_ratio * levels.back().cell_count())
-            break;
-        const auto& parent = mesh.parent[static_cast<std::size_t>(k - 1)];
-        levels.back().parent = parent;
-        levels.push_back(coarse_level(levels.back(), parent,
-                                      mesh.coarse_volume[static_cast<std::size_t>(k - 1)]));
-    }
+    std::vector<std::int32_t> identity(mesh.cell_count());
+    std::iota(identity.begin(), identity.end(), 0);
+    add_coarse_levels(mesh, count, std::move(identity), levels);
     return levels;
 }
 

@@ -2,12 +2,15 @@
 // default scheme: van Leer, second order, Venkatakrishnan) falls 6 orders within 150 W-cycles;
 // the same case on the fine grid alone is recorded for the comparison (cycles, wall time), and
 // the cycle with smoothed coarse-level corrections (solver.correction_smoothing) converges too.
+#include "solver/mesh/flow_levels.hpp"
 #include "solver/steady/steady_solver.hpp"
 #include "tests/support/validation_table.hpp"
 #include "tests/unit/solver/solver_case.hpp"
 
 #include <gtest/gtest.h>
 
+#include <array>
+#include <cmath>
 #include <string>
 
 namespace cartwheel {
@@ -47,6 +50,121 @@ TEST(Multigrid, TransonicAirfoilConvergesSixOrdersWithin150WCycles) {
     ASSERT_GT(mg.density_residual.size(), 3u);
     EXPECT_NE(smoothed.density_residual[3], mg.density_residual[3]) << "the smoothing did nothing";
     EXPECT_NEAR(smoothed.coefficients[3], mg.coefficients[3], 2e-5) << "CL";
+}
+
+/// AGARD CT5's airfoil and mesh settings (cases/agard-ct5, the airfoil's cells 0.0012 c); as
+/// an unsteady relative-motion case (`unsteady`) or a steady one at alpha 0.
+std::string ct5_text(bool unsteady) {
+    std::string text = R"(
+[case]
+name = "ct5-pitched"
+dimension = 2
+[geometry]
+max_level = 14
+[[geometry.part]]
+shape = "naca4"
+digits = "0012"
+chord = 1.0
+[domain]
+lo = [-20.0, -20.0]
+hi = [20.0, 20.0]
+root_cells = [2, 2]
+[[refine]]
+kind = "box"
+lo = [-0.5, -0.5]
+hi = [1.5, 0.5]
+cell_size = 0.01
+[freestream]
+mach = 0.755
+speed_of_sound_m_s = 319.49
+[reference]
+length = 1.0
+length_m = 0.1
+moment_centre = [0.25, 0.0]
+[solver]
+small_cell_fraction = 0.1
+correction_damping = 0.8
+)";
+    text += unsteady ? R"(
+[motion.pitching]
+mean_deg = 0.016
+amplitude_deg = 2.51
+reduced_frequency = 0.0814
+pitch_point = [0.25, 0.0]
+treatment = "relative"
+components = ["airfoil"]
+[time]
+mode = "unsteady"
+steps_per_cycle = 72
+oscillations = 1
+)"
+                     : R"(
+[time]
+cycles = 150
+residual_drop = 4.0
+)";
+    return text;
+}
+
+/// Whether any coarse cell of `levels` joins cells of the level below with walls facing
+/// opposite ways along one axis (by the signed dominant axis of each wall piece's area).
+int coarse_cells_joining_two_sides(const std::vector<FlowLevel<2>>& levels) {
+    int joined = 0;
+    for (std::size_t k = 1; k < levels.size(); ++k) {
+        const FlowLevel<2>& below = levels[k - 1];
+        std::vector<unsigned> facing(below.cell_count(), 0u);
+        for (std::size_t w = 0; w < below.wall_count(); ++w) {
+            const Vec<2>& a = below.wall_area[w];
+            const int axis = std::abs(a[1]) > std::abs(a[0]) ? 1 : 0;
+            facing[static_cast<std::size_t>(below.wall_cell[w])] |= 1u
+                                                                    << (2 * axis + (a[axis] < 0));
+        }
+        // Per coarse cell and signed axis: the first fine cell facing that way, or -1; -2 when
+        // two different ones do.
+        std::vector<std::array<long, 4>> first(levels[k].cell_count(), {-1, -1, -1, -1});
+        for (std::size_t i = 0; i < below.cell_count(); ++i)
+            for (int b = 0; b < 4; ++b)
+                if (facing[i] >> b & 1u) {
+                    long& f = first[static_cast<std::size_t>(below.parent[i])][b];
+                    f = f == -1 ? static_cast<long>(i) : -2;
+                }
+        for (const auto& f : first)
+            for (int axis = 0; axis < 2; ++axis) {
+                const long plus = f[2 * axis], minus = f[2 * axis + 1];
+                if (plus != -1 && minus != -1 && !(plus >= 0 && plus == minus)) ++joined;
+            }
+    }
+    return joined;
+}
+
+// The two sides of a pitched airfoil's trailing edge stay connected around its tip inside a
+// coarse box; a coarse cell that joins them stalled AGARD CT5's pitched meshes (5 or more
+// levels: 0.4 orders in 150 W-cycles, thousands of positivity guards). make_flow_levels keeps
+// such cells apart, and the pitched mesh converges like the unpitched one.
+TEST(Multigrid, CoarseLevelsKeepThePitchedTrailingEdgesSidesApart) {
+    const Case pitched = test::solver_case("multigrid_ct5_pitched", ct5_text(true));
+    const Case steady = test::solver_case("multigrid_ct5_steady", ct5_text(false));
+    // Step 15 of 72: alpha = 0.016 + 2.51 sin(75 deg) = 2.44 deg, the trailing edge 0.032 c
+    // below the grid line it lies on unpitched.
+    const CaseSurface<2> surface = assemble_case_surface<2>(pitched, 15);
+    MeshOptions options;
+    options.multigrid_levels = 12;
+    MeshSummary summary;
+    const CartesianMesh<2> mesh = build_cut_cell_mesh<2>(steady, surface.surface, options, summary);
+    const std::vector<FlowLevel<2>> levels =
+        make_flow_levels<2>(mesh, 0, steady.solver.small_cell_fraction.value());
+    ASSERT_GE(levels.size(), 7u);
+    EXPECT_EQ(coarse_cells_joining_two_sides(levels), 0);
+    for (const auto& level : levels) EXPECT_LT(worst_closure(level), 1e-12);
+
+    const SteadyReport report = solve_steady<2>(steady, mesh, SteadyOptions{}, nullptr);
+    test::ValidationTable table("test_multigrid");
+    const std::string name = "NACA 0012 pitched 2.44 deg in the mesh (CT5 step 15, " +
+                             std::to_string(levels.size()) + " levels)";
+    EXPECT_TRUE(
+        table.record(name, "orders in 150 W-cycles (at least 4)", 4.0, report.orders, 16.0));
+    table.record(name, "positivity guards", 0.0, static_cast<double>(report.positivity_guards),
+                 1e30);
 }
 
 } // namespace
