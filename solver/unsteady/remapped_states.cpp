@@ -143,6 +143,29 @@ remap_states(const RemapOperator& op, const FlowLevel<Dim>& from,
     return out;
 }
 
+template <int Dim>
+std::vector<Conserved<Dim>> interpolated_states(const RemapOperator& op, const FlowLevel<Dim>& from,
+                                                const FlowLevel<Dim>& to,
+                                                const std::vector<double>& to_cell_volume,
+                                                const std::vector<Conserved<Dim>>& q) {
+    const std::vector<Conserved<Dim>> source = states_of_mesh_cells(from, q);
+    if (op.from_cells != source.size() || op.to_cells != to_cell_volume.size())
+        throw std::invalid_argument(
+            "interpolated_states: the operator is not between these meshes");
+    if (op.identity) return states_of_control_volumes(to, to_cell_volume, source);
+    std::vector<Conserved<Dim>> cells(static_cast<std::size_t>(op.to_cells));
+    for (std::size_t j = 0; j < cells.size(); ++j) {
+        Conserved<Dim> sum = Conserved<Dim>::Zero();
+        double weights = 0.0;
+        for (auto k = op.row_start[j]; k < op.row_start[j + 1]; ++k) {
+            sum += op.weight[k] * source[static_cast<std::size_t>(op.column[k])];
+            weights += op.weight[k];
+        }
+        cells[j] = weights > 0.0 ? Conserved<Dim>(sum / weights) : Conserved<Dim>::Zero();
+    }
+    return states_of_control_volumes(to, to_cell_volume, cells);
+}
+
 template std::vector<Conserved<2>> states_of_mesh_cells(const FlowLevel<2>&,
                                                         const std::vector<Conserved<2>>&);
 template std::vector<Conserved<3>> states_of_mesh_cells(const FlowLevel<3>&,
@@ -163,5 +186,13 @@ template std::vector<Conserved<3>> remap_states(const RemapOperator&, const Flow
                                                 const std::vector<double>&, const FlowLevel<3>&,
                                                 const std::vector<double>&,
                                                 const std::vector<Conserved<3>>&, RemapRecord<3>&);
+template std::vector<Conserved<2>> interpolated_states(const RemapOperator&, const FlowLevel<2>&,
+                                                       const FlowLevel<2>&,
+                                                       const std::vector<double>&,
+                                                       const std::vector<Conserved<2>>&);
+template std::vector<Conserved<3>> interpolated_states(const RemapOperator&, const FlowLevel<3>&,
+                                                       const FlowLevel<3>&,
+                                                       const std::vector<double>&,
+                                                       const std::vector<Conserved<3>>&);
 
 } // namespace cartwheel

@@ -389,6 +389,7 @@ UnsteadyReport run_dual_time(const Case& c, const CartesianMesh<Dim>* single_mes
             double remap_seconds = 0.0, remap_defect = 0.0;
             double remap_rho_max = 1.0, remap_rho_min = 1.0, remap_mixed = 0.0;
             bool remapped = false;
+            std::vector<Conserved<Dim>> remapped_start; // the pseudo-time start on a new mesh
             // 0. A new mesh for step n+1: carry Q^n and Q^{n-1} onto it.
             if (plan && plan->mesh_of(step + 1) != stage->stem) {
                 ReadAhead<Dim> next = read_ahead.get();
@@ -407,6 +408,8 @@ UnsteadyReport run_dual_time(const Case& c, const CartesianMesh<Dim>* single_mes
                 std::vector<Conserved<Dim>> q_now =
                     remap_states<Dim>(next.op, from.fine(), from_volume, to->session->fine(),
                                       to->mesh->volume, now.q, record);
+                std::vector<Conserved<Dim>> q_start = interpolated_states<Dim>(
+                    next.op, from.fine(), to->session->fine(), to->mesh->volume, now.q);
                 std::vector<Conserved<Dim>> q_before;
                 rr.relative_defect = record.relative_defect;
                 rr.largest_density_ratio = record.largest_density_ratio;
@@ -424,6 +427,7 @@ UnsteadyReport run_dual_time(const Case& c, const CartesianMesh<Dim>* single_mes
                 }
                 stage = std::move(to);
                 now.q = std::move(q_now);
+                remapped_start = std::move(q_start);
                 if (keep_before)
                     before.q = std::move(q_before);
                 else
@@ -480,7 +484,12 @@ UnsteadyReport run_dual_time(const Case& c, const CartesianMesh<Dim>* single_mes
 
             // 3. Pseudo time from Q^n or its extrapolation.
             std::vector<Conserved<Dim>>& q = mg.solution();
-            q = q_n;
+            if (remapped) {
+                q = std::move(remapped_start);
+                turn_momentum(q, now.body_to_inertial, m1.body_to_inertial);
+            } else {
+                q = q_n;
+            }
             if (c.time.predictor == TimeSettings::Predictor::linear && before.present() &&
                 !remapped)
                 for (std::size_t i = 0; i < q.size(); ++i) {
