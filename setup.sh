@@ -22,13 +22,15 @@ for arg in "$@"; do
 done
 
 # Every package the project needs, from Debian 12's archive. Keep in step with
-# cmake/Dependencies.cmake.
+# cmake/Dependencies.cmake (the libraries); python3 and matplotlib run the validation scripts'
+# comparisons and plots (scripts/pitch-loops.py).
 packages=(
   build-essential cmake ninja-build make git pkg-config ca-certificates
   libeigen3-dev libcgal-dev libgmp-dev libmpfr-dev libboost-dev
   libembree-dev libtbb-dev libvtk9-dev
   libcli11-dev libtomlplusplus-dev libspdlog-dev libfmt-dev zlib1g-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  python3 python3-matplotlib
 )
 
 if [ "$deps" = 1 ]; then

@@ -48,6 +48,21 @@ add_test(NAME rm1_robustness
 set_tests_properties(rm1_robustness PROPERTIES LABELS "slow;validation" TIMEOUT 3600
                      ENVIRONMENT CARTWHEEL_BUILD_DIR=${PROJECT_BINARY_DIR})
 
+# AGARD CT5 both ways (tests/validation/agard_ct5_loops.sh): the domain and relative treatments'
+# CN(alpha) loops over the third cycle agree within 0.02 at every phase. In CI at 36 steps a
+# cycle (about 7 min on 2 cores); the time-step study at 36, 72 and 144 (slow, about 45 min).
+# Both work in BUILD/validation/agard_ct5_loops, hence the lock.
+add_test(NAME agard_ct5_both_ways
+         COMMAND ${PROJECT_SOURCE_DIR}/tests/validation/agard_ct5_loops.sh --check 36)
+set_tests_properties(agard_ct5_both_ways PROPERTIES LABELS "validation" TIMEOUT 3600
+                     RESOURCE_LOCK agard_ct5_loops
+                     ENVIRONMENT CARTWHEEL_BUILD_DIR=${PROJECT_BINARY_DIR})
+add_test(NAME agard_ct5_time_step_study
+         COMMAND ${PROJECT_SOURCE_DIR}/tests/validation/agard_ct5_loops.sh --check 36 72 144)
+set_tests_properties(agard_ct5_time_step_study PROPERTIES LABELS "slow;validation"
+                     TIMEOUT 10800 RESOURCE_LOCK agard_ct5_loops
+                     ENVIRONMENT CARTWHEEL_BUILD_DIR=${PROJECT_BINARY_DIR})
+
 # Style: clang-format over every tracked C++ file (skipped where clang-format is absent).
 find_program(CLANG_FORMAT_PROGRAM NAMES clang-format clang-format-14)
 if(CLANG_FORMAT_PROGRAM)

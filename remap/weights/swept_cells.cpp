@@ -13,7 +13,10 @@ namespace {
 /// Accepted cells around `cell`, ring by ring (ring 1: face neighbours; ring r+1: their
 /// unvisited face neighbours): `nearest` those of the first ring that has any; `wide` those of
 /// that ring and the following ones until their volume reaches `min_volume` (or `max_rings`).
-/// Both sorted; empty if no ring within `max_rings` has an accepted cell.
+/// A cell with no accepted cell within `max_rings` rings looks on, up to 2 `max_rings`, for the
+/// nearest ring that has one (a wide swept band: AGARD CT5 at 36 steps a cycle moves the
+/// trailing edge 4.8 surface cells a step, and 16 cells of its first operator found nothing
+/// within 4). Both sorted; empty if no ring within 2 `max_rings` has an accepted cell.
 struct Rings {
     std::vector<std::int32_t> nearest, wide;
 };
@@ -26,7 +29,8 @@ template <class Accept> Rings accepted_rings(const CellGraph& graph, std::int32_
     std::vector<std::int32_t> next;
     Rings rings;
     double wide_volume = 0.0;
-    for (int r = 0; r < max_rings && !ring.empty(); ++r) {
+    for (int r = 0; r < 2 * max_rings && !ring.empty(); ++r) {
+        if (r >= max_rings && !rings.wide.empty()) break;
         next.clear();
         for (std::int32_t c : ring)
             for (std::int32_t n : graph.neighbours(c))

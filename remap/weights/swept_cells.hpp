@@ -22,8 +22,9 @@
 ///   and vanishing content is dropped.
 /// Both are linear in Q: the vanishing gifts are entries added to the pool matrix W0, the
 /// appearing cells change a few rows of it (draw_appearing).
-/// A swept cell with no acceptable cell within `max_rings` rings is *stranded*: its content is
-/// lost (vanishing) or its row stays empty (appearing); the builder reports the count.
+/// A swept cell with no acceptable cell within `max_rings` rings takes the nearest ring that
+/// has one within 2 `max_rings`; with none there it is *stranded*: its content is lost
+/// (vanishing) or its row stays empty (appearing); the builder reports the count.
 
 #include "common/mesh/cartesian_mesh.hpp"
 #include "remap/operator/remap_operator.hpp"

@@ -143,11 +143,10 @@ remap_states(const RemapOperator& op, const FlowLevel<Dim>& from,
     return out;
 }
 
-template <int Dim>
-std::vector<Conserved<Dim>> interpolated_states(const RemapOperator& op, const FlowLevel<Dim>& from,
-                                                const FlowLevel<Dim>& to,
-                                                const std::vector<double>& to_cell_volume,
-                                                const std::vector<Conserved<Dim>>& q) {
+template <int Dim> std::vector<Conserved<Dim>>
+interpolated_states(const RemapOperator& op, const FlowLevel<Dim>& from, const FlowLevel<Dim>& to,
+                    const std::vector<double>& to_cell_volume, const std::vector<Conserved<Dim>>& q,
+                    const std::vector<Conserved<Dim>>& fallback) {
     const std::vector<Conserved<Dim>> source = states_of_mesh_cells(from, q);
     if (op.from_cells != source.size() || op.to_cells != to_cell_volume.size())
         throw std::invalid_argument(
@@ -163,7 +162,12 @@ std::vector<Conserved<Dim>> interpolated_states(const RemapOperator& op, const F
         }
         cells[j] = weights > 0.0 ? Conserved<Dim>(sum / weights) : Conserved<Dim>::Zero();
     }
-    return states_of_control_volumes(to, to_cell_volume, cells);
+    std::vector<Conserved<Dim>> out = states_of_control_volumes(to, to_cell_volume, cells);
+    if (fallback.size() != out.size())
+        throw std::invalid_argument("interpolated_states: the fallback is not on these volumes");
+    for (std::size_t c = 0; c < out.size(); ++c)
+        if (!is_physical<Dim>(out[c])) out[c] = fallback[c];
+    return out;
 }
 
 template std::vector<Conserved<2>> states_of_mesh_cells(const FlowLevel<2>&,
@@ -189,10 +193,12 @@ template std::vector<Conserved<3>> remap_states(const RemapOperator&, const Flow
 template std::vector<Conserved<2>> interpolated_states(const RemapOperator&, const FlowLevel<2>&,
                                                        const FlowLevel<2>&,
                                                        const std::vector<double>&,
+                                                       const std::vector<Conserved<2>>&,
                                                        const std::vector<Conserved<2>>&);
 template std::vector<Conserved<3>> interpolated_states(const RemapOperator&, const FlowLevel<3>&,
                                                        const FlowLevel<3>&,
                                                        const std::vector<double>&,
+                                                       const std::vector<Conserved<3>>&,
                                                        const std::vector<Conserved<3>>&);
 
 } // namespace cartwheel

@@ -76,11 +76,12 @@ remap_states(const RemapOperator& op, const FlowLevel<Dim>& from,
 /// weights of an average (each row divided by its sum), not as a transfer of content: a uniform
 /// field stays uniform, whatever the volume changes of cut cells. Not conservative, so not a
 /// source term: the pseudo-time start of a step whose mesh changed, whose conservative
-/// remapped state (remap_states) may be far from the solution in cells the wall swept.
-template <int Dim>
-std::vector<Conserved<Dim>> interpolated_states(const RemapOperator& op, const FlowLevel<Dim>& from,
-                                                const FlowLevel<Dim>& to,
-                                                const std::vector<double>& to_cell_volume,
-                                                const std::vector<Conserved<Dim>>& q);
+/// remapped state (remap_states) may be far from the solution in cells the wall swept. A
+/// control volume whose interpolated state is not physical (an empty row: a stranded
+/// appearing cell) takes its state in `fallback` (the conservative remap, mixed).
+template <int Dim> std::vector<Conserved<Dim>>
+interpolated_states(const RemapOperator& op, const FlowLevel<Dim>& from, const FlowLevel<Dim>& to,
+                    const std::vector<double>& to_cell_volume, const std::vector<Conserved<Dim>>& q,
+                    const std::vector<Conserved<Dim>>& fallback);
 
 } // namespace cartwheel

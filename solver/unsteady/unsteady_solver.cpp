@@ -409,7 +409,7 @@ UnsteadyReport run_dual_time(const Case& c, const CartesianMesh<Dim>* single_mes
                     remap_states<Dim>(next.op, from.fine(), from_volume, to->session->fine(),
                                       to->mesh->volume, now.q, record);
                 std::vector<Conserved<Dim>> q_start = interpolated_states<Dim>(
-                    next.op, from.fine(), to->session->fine(), to->mesh->volume, now.q);
+                    next.op, from.fine(), to->session->fine(), to->mesh->volume, now.q, q_now);
                 std::vector<Conserved<Dim>> q_before;
                 rr.relative_defect = record.relative_defect;
                 rr.largest_density_ratio = record.largest_density_ratio;
