@@ -63,6 +63,13 @@ set_tests_properties(agard_ct5_time_step_study PROPERTIES LABELS "slow;validatio
                      TIMEOUT 10800 RESOURCE_LOCK agard_ct5_loops
                      ENVIRONMENT CARTWHEEL_BUILD_DIR=${PROJECT_BINARY_DIR})
 
+# The quasi-steady limit (tests/validation/agard_ct5_quasi_steady.sh): CT5 pitching at
+# k = 0.0001 gives the steady solver's CN at each incidence within 0.005 (about 3 min).
+add_test(NAME agard_ct5_quasi_steady
+         COMMAND ${PROJECT_SOURCE_DIR}/tests/validation/agard_ct5_quasi_steady.sh --check)
+set_tests_properties(agard_ct5_quasi_steady PROPERTIES LABELS "validation" TIMEOUT 3600
+                     ENVIRONMENT CARTWHEEL_BUILD_DIR=${PROJECT_BINARY_DIR})
+
 # Style: clang-format over every tracked C++ file (skipped where clang-format is absent).
 find_program(CLANG_FORMAT_PROGRAM NAMES clang-format clang-format-14)
 if(CLANG_FORMAT_PROGRAM)
