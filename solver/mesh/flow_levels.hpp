@@ -22,7 +22,10 @@ inline constexpr double max_coarsening_ratio = 0.7;
 /// With `merge_fraction` > 0 the fine level's control volumes merge the cut cells smaller than
 /// that fraction of their leaf box into a neighbour (small_cell_merging.hpp); a merged volume
 /// takes its representative's coarse cell, and a coarse cell left without children is
-/// dropped.
+/// dropped. A coarse cell that would join the two sides of a thin wall (one of its cells has
+/// a wall piece facing +e_k, another one facing -e_k: a pitched trailing edge's sides,
+/// connected around its tip inside a coarse box) is not formed; its cells stay apart
+/// (docs/solver.md, "Thin walls on the coarse levels").
 template <int Dim> std::vector<FlowLevel<Dim>>
 make_flow_levels(const CartesianMesh<Dim>& mesh, int max_levels = 0, double merge_fraction = 0.0);
 
