@@ -13,11 +13,15 @@
 # Lag: the shift d (deg of roll, by 0.1 deg) that minimises sum (C(phi) - C_static(phi - d))^2
 # over the compared half, C_static interpolated periodically; peak ratio: the dynamic
 # coefficient's range over the static one's, over the same roll angles. Writes BUILD/validation/rm1_roll_lag.csv.
-#   [CARTWHEEL_BUILD_DIR=DIR] tests/validation/rm1_roll_lag.sh [DEG ...]
+# With --check (the slow ctest) fails unless, at the last DEG, the C_N shift is 3 to 10 deg in
+# size and the C_N range within 10% of the static one (the paper: about 6 deg, peaks close).
+#   [CARTWHEEL_BUILD_DIR=DIR] tests/validation/rm1_roll_lag.sh [--check] [DEG ...]
 # About 4 min for the statics and 5 to 10 min a dynamic run at 2 deg on 2 cores.
 set -euo pipefail
 top=$(cd "$(dirname "$0")/../.." && pwd)
 build=${CARTWHEEL_BUILD_DIR:-$top/build}
+check=0
+if [ "${1:-}" = "--check" ]; then check=1; shift; fi
 degs=("$@")
 [ ${#degs[@]} -gt 0 ] || degs=(2)
 . "$top/tests/validation/rm1_cases.sh"
@@ -95,3 +99,9 @@ for deg in "${degs[@]}"; do
 done
 column -s, -t "$csv"
 echo "table: $csv"
+if [ $check = 1 ]; then
+  awk -F, -v deg="${degs[-1]}" '$1 == deg && $2 == "CN" {
+    d = $3 < 0 ? -$3 : $3
+    if (d < 3 || d > 10 || $4 < 0.9 || $4 > 1.1) { print "FAIL: C_N shift " $3 " deg, range ratio " $4; bad = 1 }
+    found = 1 } END { exit !found || bad }' "$csv"
+fi
