@@ -41,3 +41,5 @@ cartwheel_add_test(NAME test_adaptation SOURCES test_adaptation.cpp LABELS unit 
 # order on a convected vortex, restarts (solver/unsteady, solver/motion)
 cartwheel_add_test(NAME test_unsteady SOURCES test_unsteady.cpp LABELS verification
                    LIBRARIES cartwheel::solver cartwheel::mesher TIMEOUT 900)
+cartwheel_add_test(NAME test_remapped_states SOURCES test_remapped_states.cpp LABELS unit
+                   LIBRARIES cartwheel::solver cartwheel::mesher cartwheel::remap)
