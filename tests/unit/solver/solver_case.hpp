@@ -31,6 +31,59 @@ template <int Dim> CartesianMesh<Dim> mesh_of(const Case& c, int multigrid_level
     return mesh;
 }
 
+/// AGARD CT5's airfoil, domain and freestream (cases/agard-ct5): the airfoil's cells
+/// 20 / 2^max_level c, `box_cell` in the box about it, small cells merged, the correction
+/// damped by 0.8. With `steps_per_cycle` > 0 the relative-motion pitching case of one cycle of
+/// that many steps; else a steady case at alpha 0 (150 W-cycles, 4 orders).
+inline std::string agard_ct5_text(int max_level, double box_cell, int steps_per_cycle) {
+    std::string text = R"(
+[case]
+name = "agard-ct5-test"
+dimension = 2
+[geometry]
+max_level = )" + std::to_string(max_level) +
+                       R"(
+[[geometry.part]]
+shape = "naca4"
+digits = "0012"
+chord = 1.0
+[domain]
+lo = [-20.0, -20.0]
+hi = [20.0, 20.0]
+root_cells = [2, 2]
+[[refine]]
+kind = "box"
+lo = [-0.5, -0.5]
+hi = [1.5, 0.5]
+cell_size = )" + std::to_string(box_cell) +
+                       R"(
+[freestream]
+mach = 0.755
+speed_of_sound_m_s = 319.49
+[reference]
+length = 1.0
+length_m = 0.1
+moment_centre = [0.25, 0.0]
+[solver]
+small_cell_fraction = 0.1
+correction_damping = 0.8
+)";
+    if (steps_per_cycle <= 0) return text + "[time]\ncycles = 150\nresidual_drop = 4.0\n";
+    return text + R"(
+[motion.pitching]
+mean_deg = 0.016
+amplitude_deg = 2.51
+reduced_frequency = 0.0814
+pitch_point = [0.25, 0.0]
+treatment = "relative"
+components = ["airfoil"]
+[time]
+mode = "unsteady"
+oscillations = 1
+steps_per_cycle = )" +
+           std::to_string(steps_per_cycle) + "\n";
+}
+
 /// The 15 deg wedge at M 2 (quadtree levels 6-7): its apex at (apex_x, 0); `solver` is
 /// appended as the [solver] table's keys (empty: no table).
 inline std::string wedge_m2_text(double apex_x = 0.0, const std::string& solver = "") {

@@ -52,60 +52,6 @@ TEST(Multigrid, TransonicAirfoilConvergesSixOrdersWithin150WCycles) {
     EXPECT_NEAR(smoothed.coefficients[3], mg.coefficients[3], 2e-5) << "CL";
 }
 
-/// AGARD CT5's airfoil and mesh settings (cases/agard-ct5, the airfoil's cells 0.0012 c); as
-/// an unsteady relative-motion case (`unsteady`) or a steady one at alpha 0.
-std::string ct5_text(bool unsteady) {
-    std::string text = R"(
-[case]
-name = "ct5-pitched"
-dimension = 2
-[geometry]
-max_level = 14
-[[geometry.part]]
-shape = "naca4"
-digits = "0012"
-chord = 1.0
-[domain]
-lo = [-20.0, -20.0]
-hi = [20.0, 20.0]
-root_cells = [2, 2]
-[[refine]]
-kind = "box"
-lo = [-0.5, -0.5]
-hi = [1.5, 0.5]
-cell_size = 0.01
-[freestream]
-mach = 0.755
-speed_of_sound_m_s = 319.49
-[reference]
-length = 1.0
-length_m = 0.1
-moment_centre = [0.25, 0.0]
-[solver]
-small_cell_fraction = 0.1
-correction_damping = 0.8
-)";
-    text += unsteady ? R"(
-[motion.pitching]
-mean_deg = 0.016
-amplitude_deg = 2.51
-reduced_frequency = 0.0814
-pitch_point = [0.25, 0.0]
-treatment = "relative"
-components = ["airfoil"]
-[time]
-mode = "unsteady"
-steps_per_cycle = 72
-oscillations = 1
-)"
-                     : R"(
-[time]
-cycles = 150
-residual_drop = 4.0
-)";
-    return text;
-}
-
 /// Whether any coarse cell of `levels` joins cells of the level below with walls facing
 /// opposite ways along one axis (by the signed dominant axis of each wall piece's area).
 int coarse_cells_joining_two_sides(const std::vector<FlowLevel<2>>& levels) {
@@ -142,8 +88,10 @@ int coarse_cells_joining_two_sides(const std::vector<FlowLevel<2>>& levels) {
 // levels: 0.4 orders in 150 W-cycles, thousands of positivity guards). make_flow_levels keeps
 // such cells apart, and the pitched mesh converges like the unpitched one.
 TEST(Multigrid, CoarseLevelsKeepThePitchedTrailingEdgesSidesApart) {
-    const Case pitched = test::solver_case("multigrid_ct5_pitched", ct5_text(true));
-    const Case steady = test::solver_case("multigrid_ct5_steady", ct5_text(false));
+    const Case pitched =
+        test::solver_case("multigrid_ct5_pitched", test::agard_ct5_text(14, 0.01, 72));
+    const Case steady =
+        test::solver_case("multigrid_ct5_steady", test::agard_ct5_text(14, 0.01, 0));
     // Step 15 of 72: alpha = 0.016 + 2.51 sin(75 deg) = 2.44 deg, the trailing edge 0.032 c
     // below the grid line it lies on unpitched.
     const CaseSurface<2> surface = assemble_case_surface<2>(pitched, 15);

@@ -21,47 +21,6 @@
 namespace cartwheel {
 namespace {
 
-const char* ct5_relative = R"(
-[case]
-name = "remapped-states-ct5"
-dimension = 2
-[geometry]
-max_level = 12
-[[geometry.part]]
-shape = "naca4"
-digits = "0012"
-chord = 1.0
-[domain]
-lo = [-20.0, -20.0]
-hi = [20.0, 20.0]
-root_cells = [2, 2]
-[[refine]]
-kind = "box"
-lo = [-0.5, -0.5]
-hi = [1.5, 0.5]
-cell_size = 0.02
-[freestream]
-mach = 0.755
-speed_of_sound_m_s = 319.49
-[reference]
-length = 1.0
-length_m = 0.1
-moment_centre = [0.25, 0.0]
-[motion.pitching]
-mean_deg = 0.016
-amplitude_deg = 2.51
-reduced_frequency = 0.0814
-pitch_point = [0.25, 0.0]
-treatment = "relative"
-components = ["airfoil"]
-[solver]
-small_cell_fraction = 0.1
-[time]
-mode = "unsteady"
-steps_per_cycle = 18
-oscillations = 1
-)";
-
 CartesianMesh<2> step_mesh(const Case& c, int step) {
     const CaseSurface<2> surface = assemble_case_surface<2>(c, step);
     MeshOptions options;
@@ -71,7 +30,7 @@ CartesianMesh<2> step_mesh(const Case& c, int step) {
 }
 
 TEST(RemappedStates, ConservativeSourceAndUniformStartAcrossAPitchedAirfoilsStep) {
-    const Case c = test::solver_case("remapped_states_ct5", ct5_relative);
+    const Case c = test::solver_case("remapped_states_ct5", test::agard_ct5_text(12, 0.02, 18));
     const CartesianMesh<2> mesh_n = step_mesh(c, 1), mesh_n1 = step_mesh(c, 2);
     const RemapBuild build = build_remap_operator<2>(mesh_n, mesh_n1);
     const double fraction = c.solver.small_cell_fraction.value();
