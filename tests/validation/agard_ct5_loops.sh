@@ -12,7 +12,7 @@
 # With --check fails unless, at every step count, the two treatments agree within 0.02 in CN
 # at every phase of the third cycle.
 #   [CARTWHEEL_BUILD_DIR=DIR] tests/validation/agard_ct5_loops.sh [--check] [STEPS ...]
-# About 40 s a cycle of 36 steps per treatment on 2 cores (the relative one meshes too).
+# About 1 to 1.5 min a cycle of 36 steps per treatment on 2 cores (the relative one meshes too).
 set -euo pipefail
 top=$(cd "$(dirname "$0")/../.." && pwd)
 build=${CARTWHEEL_BUILD_DIR:-$top/build}
