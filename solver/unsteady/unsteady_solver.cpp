@@ -482,7 +482,8 @@ UnsteadyReport run_dual_time(const Case& c, const CartesianMesh<Dim>* single_mes
             }
             mg.set_physical_time(bdf.a0, std::move(source));
 
-            // 3. Pseudo time from Q^n or its extrapolation.
+            // 3. Pseudo time from Q^n, its extrapolation, or on a new mesh the interpolated Q^n
+            //    (interpolated_states: the conservative Q^n of the source is far off in swept cells).
             std::vector<Conserved<Dim>>& q = mg.solution();
             if (remapped) {
                 q = std::move(remapped_start);
