@@ -483,7 +483,7 @@ UnsteadyReport run_dual_time(const Case& c, const CartesianMesh<Dim>* single_mes
             mg.set_physical_time(bdf.a0, std::move(source));
 
             // 3. Pseudo time from Q^n, its extrapolation, or on a new mesh the interpolated Q^n
-            //    (interpolated_states: the conservative Q^n of the source is far off in swept cells).
+            //    (interpolated_states: the conservative one is far off in swept cells).
             std::vector<Conserved<Dim>>& q = mg.solution();
             if (remapped) {
                 q = std::move(remapped_start);
