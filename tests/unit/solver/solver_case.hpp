@@ -31,6 +31,61 @@ template <int Dim> CartesianMesh<Dim> mesh_of(const Case& c, int multigrid_level
     return mesh;
 }
 
+/// A box [-1, 1]^Dim refined from level 3 to 5 (3D) or 6 (2D) inside a sub-box: refinement
+/// jumps and no wall (the sphere or circle the text names is not passed to the mesher by the
+/// tests that use it). Freestream at `mach`, alpha 20 deg and beta -10 deg (3D) or alpha 30 deg
+/// (2D); with `time_scale` also a temperature and a length in metres (motions need them).
+/// `more` is appended (a motion, a [time] table).
+template <int Dim> std::string refined_box_text(const std::string& name, double mach,
+                                                bool time_scale, const std::string& more) {
+    const std::string scale_t = time_scale ? "temperature_k = 288.15\n" : "";
+    const std::string scale_l = time_scale ? "length_m = 0.1\n" : "";
+    std::string text = "[case]\nname = \"" + name + "\"\ndimension = " + std::to_string(Dim) + "\n";
+    if (Dim == 3)
+        text += R"([geometry]
+max_level = 5
+[[geometry.part]]
+shape = "sphere"
+radius = 0.1
+[domain]
+lo = [-1.0, -1.0, -1.0]
+hi = [1.0, 1.0, 1.0]
+root_cells = [1, 1, 1]
+base_level = 3
+[[refine]]
+kind = "box"
+lo = [-0.3, -0.2, -0.45]
+hi = [0.25, 0.35, 0.1]
+level = 5
+[freestream]
+alpha_deg = 20.0
+beta_deg = -10.0
+)";
+    else
+        text += R"([geometry]
+max_level = 6
+[[geometry.part]]
+shape = "circle"
+radius = 0.1
+[domain]
+lo = [-1.0, -1.0]
+hi = [1.0, 1.0]
+root_cells = [1, 1]
+base_level = 3
+[[refine]]
+kind = "box"
+lo = [-0.3, -0.45]
+hi = [0.25, 0.1]
+level = 6
+[freestream]
+alpha_deg = 30.0
+)";
+    text += "mach = " + std::to_string(mach) + "\n" + scale_t;
+    text += "[reference]\nlength = 1.0\narea = 1.0\n" + scale_l;
+    text += Dim == 3 ? "moment_centre = [0.0, 0.0, 0.0]\n" : "moment_centre = [0.0, 0.0]\n";
+    return text + more;
+}
+
 /// AGARD CT5's airfoil, domain and freestream (cases/agard-ct5): the airfoil's cells
 /// 20 / 2^max_level c, `box_cell` in the box about it, small cells merged, the correction
 /// damped by 0.8. With `steps_per_cycle` > 0 the relative-motion pitching case of one cycle of

@@ -87,66 +87,8 @@ TEST(SteadySolver, WedgeObliqueShockMach2) {
 /// surface passed to the mesher is empty.
 template <int Dim> Case uniform_flow_case() {
     const std::string name = "uniform-" + std::to_string(Dim) + "d";
-    const std::string text = Dim == 3 ? R"(
-[case]
-name = "uniform-3d"
-dimension = 3
-[geometry]
-max_level = 5
-[[geometry.part]]
-shape = "sphere"
-radius = 0.1
-[domain]
-lo = [-1.0, -1.0, -1.0]
-hi = [1.0, 1.0, 1.0]
-root_cells = [1, 1, 1]
-base_level = 3
-[[refine]]
-kind = "box"
-lo = [-0.3, -0.2, -0.45]
-hi = [0.25, 0.35, 0.1]
-level = 5
-[freestream]
-mach = 0.7
-alpha_deg = 20.0
-beta_deg = -10.0
-[reference]
-length = 1.0
-area = 1.0
-moment_centre = [0.0, 0.0, 0.0]
-[time]
-cycles = 100
-)"
-                                      : R"(
-[case]
-name = "uniform-2d"
-dimension = 2
-[geometry]
-max_level = 6
-[[geometry.part]]
-shape = "circle"
-radius = 0.1
-[domain]
-lo = [-1.0, -1.0]
-hi = [1.0, 1.0]
-root_cells = [1, 1]
-base_level = 3
-[[refine]]
-kind = "box"
-lo = [-0.3, -0.45]
-hi = [0.25, 0.1]
-level = 6
-[freestream]
-mach = 1.7
-alpha_deg = 30.0
-[reference]
-length = 1.0
-area = 1.0
-moment_centre = [0.0, 0.0]
-[time]
-cycles = 100
-)";
-    return solver_case("solver_" + name, text);
+    return solver_case("solver_" + name,
+                       test::refined_box_text<Dim>(name, 1.7, false, "[time]\ncycles = 100\n"));
 }
 
 template <int Dim> void expect_uniform_flow_preserved() {

@@ -52,65 +52,8 @@ TEST(Bdf, VariableStepBdf2IsExactForQuadraticsAndBdf1ForLines) {
 /// A body-less box refined in a region (refinement jumps), moving per `motion` (TOML).
 template <int Dim>
 Case moving_box_case(const std::string& name, const std::string& motion, const std::string& time) {
-    const std::string geometry3 = R"(
-[case]
-name = ")" + name + R"("
-dimension = 3
-[geometry]
-max_level = 5
-[[geometry.part]]
-shape = "sphere"
-radius = 0.1
-[domain]
-lo = [-1.0, -1.0, -1.0]
-hi = [1.0, 1.0, 1.0]
-root_cells = [1, 1, 1]
-base_level = 3
-[[refine]]
-kind = "box"
-lo = [-0.3, -0.2, -0.45]
-hi = [0.25, 0.35, 0.1]
-level = 5
-[freestream]
-mach = 0.7
-alpha_deg = 20.0
-beta_deg = -10.0
-temperature_k = 288.15
-[reference]
-length = 1.0
-length_m = 0.1
-area = 1.0
-moment_centre = [0.0, 0.0, 0.0]
-)";
-    const std::string geometry2 = R"(
-[case]
-name = ")" + name + R"("
-dimension = 2
-[geometry]
-max_level = 6
-[[geometry.part]]
-shape = "circle"
-radius = 0.1
-[domain]
-lo = [-1.0, -1.0]
-hi = [1.0, 1.0]
-root_cells = [1, 1]
-base_level = 3
-[[refine]]
-kind = "box"
-lo = [-0.3, -0.45]
-hi = [0.25, 0.1]
-level = 6
-[freestream]
-mach = 0.6
-alpha_deg = 30.0
-temperature_k = 288.15
-[reference]
-length = 1.0
-length_m = 0.1
-moment_centre = [0.0, 0.0]
-)";
-    return solver_case("unsteady_" + name, (Dim == 3 ? geometry3 : geometry2) + motion + time);
+    return solver_case("unsteady_" + name, test::refined_box_text<Dim>(name, Dim == 3 ? 0.7 : 0.6,
+                                                                       true, motion + time));
 }
 
 template <int Dim> CartesianMesh<Dim> body_less_mesh(const Case& c) {
