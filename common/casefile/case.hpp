@@ -199,6 +199,11 @@ struct TimeSettings {
     std::int64_t steps = 0;           ///< number of physical time steps
     int inner_cycles = 50;            ///< multigrid cycle cap per physical step
     double inner_residual_drop = 3.0; ///< orders of magnitude per physical step
+    /// Also end a step once its loads have settled: every total load coefficient within
+    /// inner_loads_tolerance (largest minus smallest) over its last inner_loads_window inner
+    /// cycles. 0: off.
+    int inner_loads_window = 0;
+    double inner_loads_tolerance = 1e-4;
     /// The start of each step's pseudo-time iteration: Q^n, or 2 Q^n - Q^{n-1}.
     enum class Predictor { previous, linear };
     Predictor predictor = Predictor::previous;

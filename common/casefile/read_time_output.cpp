@@ -75,6 +75,13 @@ void read_unsteady(TomlTable& t, TimeSettings& s, const MotionSettings& motion,
     }
     s.inner_cycles = static_cast<int>(t.integer_or("inner_cycles", 50, Range::between(1, 1e6)));
     s.inner_residual_drop = t.number_or("inner_residual_drop", 3.0, Range{0.0, 16.0, true, false});
+    if (t.has("inner_loads_tolerance") && !t.has("inner_loads_window"))
+        t.fail("inner_loads_tolerance",
+               "needs inner_loads_window (the inner cycles the loads must settle over)");
+    s.inner_loads_window =
+        static_cast<int>(t.integer_or("inner_loads_window", 0, Range::between(2, 1e6)));
+    s.inner_loads_tolerance =
+        t.number_or("inner_loads_tolerance", 1e-4, Range{0.0, 1.0, true, false});
     s.predictor = t.choice_or("predictor", "previous", {"previous", "linear"}) == "linear"
                       ? TimeSettings::Predictor::linear
                       : TimeSettings::Predictor::previous;
@@ -98,8 +105,9 @@ TimeSettings read_time(std::optional<TomlTable>& table, const MotionSettings& mo
             t.fail(t.has("mode") ? "mode" : "", "the case's motion needs mode = \"unsteady\"");
         reject(t,
                {"scheme", "steps_per_revolution", "steps_per_cycle", "dt_s", "dt_nd", "steps",
-                "revolutions", "oscillations", "inner_cycles", "inner_residual_drop", "predictor",
-                "after_remap", "periodic_tolerance", "stop_when_periodic"},
+                "revolutions", "oscillations", "inner_cycles", "inner_residual_drop",
+                "inner_loads_window", "inner_loads_tolerance", "predictor", "after_remap",
+                "periodic_tolerance", "stop_when_periodic"},
                "unsteady");
         s.cycles = static_cast<int>(t.integer_or("cycles", 2000, Range::between(1, 1e7)));
         s.residual_drop = t.number_or("residual_drop", 6.0, Range{0.0, 16.0, true, false});

@@ -13,7 +13,7 @@
 #include "solver/output/vtk_solution.hpp"
 #include "solver/session/flow_session.hpp"
 #include "solver/settings.hpp"
-#include "solver/steady/loads_window.hpp"
+#include "solver/loads/loads_window.hpp"
 
 #include "common/log/log.hpp"
 

@@ -6,6 +6,7 @@
 #include "common/mesh/mesh_difference.hpp"
 #include "remap/operator/remap_operator.hpp"
 #include "solver/loads/loads.hpp"
+#include "solver/loads/loads_window.hpp"
 #include "solver/motion/face_motion.hpp"
 #include "solver/output/csv_table.hpp"
 #include "solver/output/restart.hpp"
@@ -63,7 +64,7 @@ std::vector<std::string> history_columns(int dim) {
 const std::vector<std::string> steps_columns{
     "step",          "time_nd",       "inner_cycles",      "orders",
     "wall_s",        "remap_s",       "positivity_guards", "remap_defect",
-    "remap_rho_max", "remap_rho_min", "remap_mixed"};
+    "remap_rho_max", "remap_rho_min", "remap_mixed",       "loads_settled"};
 
 ForceMoment turned(const Eigen::Matrix3d& frame, const ForceMoment& l) {
     ForceMoment out;
@@ -502,6 +503,14 @@ UnsteadyReport run_dual_time(const Case& c, const CartesianMesh<Dim>* single_mes
             sr.step = step + 1;
             sr.time_nd = t1 * to_nd;
             double first = 0.0;
+            LoadReference reference;
+            reference.dynamic_pressure = 0.5 * c.freestream.mach * c.freestream.mach;
+            reference.area = c.reference.area;
+            reference.length = c.reference.length;
+            reference.alpha_deg = m1.incidence_deg;
+            // The loads of the last fine residual (the cycle's smoothed state), for the window.
+            LoadsWindow settling(static_cast<std::size_t>(c.time.inner_loads_window),
+                                 c.time.inner_loads_tolerance);
             for (int cycle = 1; cycle <= c.time.inner_cycles; ++cycle) {
                 mg.discretization(0).reset_positivity_fallbacks();
                 mg.cycle(0);
@@ -531,6 +540,12 @@ UnsteadyReport run_dual_time(const Case& c, const CartesianMesh<Dim>* single_mes
                     sr.converged = true;
                     break;
                 }
+                if (c.time.inner_loads_window > 0 &&
+                    settling.add_and_check(load_coefficients(
+                        Dim, turned(m1.loads_frame, session.loads().first), reference))) {
+                    sr.converged = sr.loads_settled = true;
+                    break;
+                }
             }
             // 4. The loads of Q^{n+1} (the residual evaluation refreshes the wall fluxes).
             mg.evaluate_residual(0);
@@ -541,11 +556,6 @@ UnsteadyReport run_dual_time(const Case& c, const CartesianMesh<Dim>* single_mes
             now.body_to_inertial = m1.body_to_inertial;
 
             const auto [total, per_component] = session.loads();
-            LoadReference reference;
-            reference.dynamic_pressure = 0.5 * c.freestream.mach * c.freestream.mach;
-            reference.area = c.reference.area;
-            reference.length = c.reference.length;
-            reference.alpha_deg = m1.incidence_deg;
             const std::vector<double> coefficients =
                 load_coefficients(Dim, turned(m1.loads_frame, total), reference);
             const double time_column = c.time_scale ? t1 * st.motion->seconds_per_unit()
@@ -581,11 +591,11 @@ UnsteadyReport run_dual_time(const Case& c, const CartesianMesh<Dim>* single_mes
                                report.coefficient_names);
 
             sr.seconds = seconds_since(step_start);
-            steps_table.add_row({static_cast<double>(step), sr.time_nd,
-                                 static_cast<double>(sr.inner_cycles), sr.orders, sr.seconds,
-                                 remap_seconds,
-                                 static_cast<double>(mg.positivity_guards() - guards_before),
-                                 remap_defect, remap_rho_max, remap_rho_min, remap_mixed});
+            steps_table.add_row(
+                {static_cast<double>(step), sr.time_nd, static_cast<double>(sr.inner_cycles),
+                 sr.orders, sr.seconds, remap_seconds,
+                 static_cast<double>(mg.positivity_guards() - guards_before), remap_defect,
+                 remap_rho_max, remap_rho_min, remap_mixed, sr.loads_settled ? 1.0 : 0.0});
             report.step_reports.push_back(sr);
             if (st.snapshots->due(step)) {
                 const PointPlacement place =
@@ -605,8 +615,11 @@ UnsteadyReport run_dual_time(const Case& c, const CartesianMesh<Dim>* single_mes
                 "step {:5d}/{}  t* {:.5g}  {:2d} inner cycles, {:.2f} orders{}  {} {:.5f}  {} "
                 "{:.5f}  {:.2f} s{}",
                 step, total_steps, sr.time_nd, sr.inner_cycles, sr.orders,
-                sr.converged ? "" : " (cap)", report.coefficient_names[0], coefficients[0],
-                report.coefficient_names[1], coefficients[1], sr.seconds,
+                sr.loads_settled ? " (loads settled)"
+                : sr.converged   ? ""
+                                 : " (cap)",
+                report.coefficient_names[0], coefficients[0], report.coefficient_names[1],
+                coefficients[1], sr.seconds,
                 remapped ? fmt::format(" (remap {:.2f} s)", remap_seconds) : std::string());
             if (c.time.stop_when_periodic && report.periodicity.periodic) {
                 spdlog::info("stopping: periodic (time.stop_when_periodic)");

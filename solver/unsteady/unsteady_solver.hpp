@@ -17,7 +17,9 @@
 /// 3. FAS multigrid cycles in pseudo time from Q^n (time.predictor = "linear": from
 ///    2 Q^n - Q^{n-1} where that is a physical state; not after a remap) until the
 ///    density residual of R*(Q) fell time.inner_residual_drop orders below the step's first
-///    cycle, reached 1e-12 (round-off), or time.inner_cycles cycles ran;
+///    cycle, reached 1e-12 (round-off), the loads settled (time.inner_loads_window: every
+///    total coefficient within time.inner_loads_tolerance over the step's last cycles), or
+///    time.inner_cycles cycles ran;
 /// 4. the loads of Q^{n+1} in the reporting frame (non-rolling body axes; a pitching body's
 ///    own axes), one row of forces.csv; the step's inner cycles, orders and wall time in
 ///    steps.csv; every inner cycle's residual in history.csv; snapshots and restarts every
@@ -76,12 +78,13 @@ struct RemapReport {
 
 /// One physical step.
 struct StepReport {
-    std::int64_t step = 0;  ///< the step reached (1 = the first)
-    double time_nd = 0.0;   ///< its time, t V_inf / L_ref
-    int inner_cycles = 0;   ///< multigrid cycles in pseudo time
-    double orders = 0.0;    ///< log10 of the step's first over its last density residual
-    bool converged = false; ///< reached the drop or the round-off floor
-    double seconds = 0.0;   ///< wall time of the step
+    std::int64_t step = 0;      ///< the step reached (1 = the first)
+    double time_nd = 0.0;       ///< its time, t V_inf / L_ref
+    int inner_cycles = 0;       ///< multigrid cycles in pseudo time
+    double orders = 0.0;        ///< log10 of the step's first over its last density residual
+    bool converged = false;     ///< reached the drop or the round-off floor, or settled loads
+    bool loads_settled = false; ///< ended by time.inner_loads_window
+    double seconds = 0.0;       ///< wall time of the step
 };
 
 /// The periodicity of a run's loads.

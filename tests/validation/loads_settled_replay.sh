@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # When would [time] loads_window = N, loads_tolerance = T have stopped a finished steady run?
-# Replays the solver's criterion (solver/steady/loads_window.hpp: every total load coefficient
+# Replays the solver's criterion (solver/loads/loads_window.hpp: every total load coefficient
 # spans at most T over the last N cycles) on the run's forces.csv, for each N,T pair given,
 # and prints the cycle it would have stopped at (or "-") and how far its loads were then from
 # the run's last row. This is how docs/solver.md ("Stopping on settled loads") chose its

@@ -124,6 +124,35 @@ TEST(CaseErrors, LoadsWindowBelowTwoToleranceNotPositiveOrAloneOrUnsteady) {
                  "time.loads_window", "only with mode = \"steady\"");
 }
 
+TEST(CaseErrors, InnerLoadsWindowBelowTwoToleranceNotPositiveOrAloneOrSteady) {
+    const std::string time = "[time]\n";
+    for (const char* value : {"1", "0"}) {
+        const std::string text =
+            edited(time, time + std::string("inner_loads_window = ") + value + "\n");
+        expect_names(load_error("inner_loads_window", text), line_of(text, "inner_loads_window"),
+                     "time.inner_loads_window", "must be");
+    }
+    for (const char* value : {"0.0", "2.0"}) {
+        const std::string text =
+            edited(time, time + std::string("inner_loads_window = 3\ninner_loads_tolerance = ") +
+                             value + "\n");
+        expect_names(load_error("inner_loads_tolerance", text),
+                     line_of(text, "inner_loads_tolerance"), "time.inner_loads_tolerance",
+                     "must be");
+    }
+    const std::string alone = edited(time, time + "inner_loads_tolerance = 1e-4\n");
+    expect_names(load_error("inner_loads_tolerance_alone", alone),
+                 line_of(alone, "inner_loads_tolerance"), "time.inner_loads_tolerance",
+                 "needs inner_loads_window");
+    std::string steady = read_text(test_data_dir() / "solver" / "naca0012_m08.toml");
+    const std::size_t at = steady.find(time);
+    ASSERT_NE(at, std::string::npos);
+    steady.insert(at + time.size(), "inner_loads_window = 3\n");
+    expect_names(load_error("inner_loads_window_steady", steady),
+                 line_of(steady, "inner_loads_window"), "time.inner_loads_window",
+                 "only with mode = \"unsteady\"");
+}
+
 TEST(CaseErrors, GammaNotAboveOne) {
     const std::string text = edited("mach = 1.6\n", "mach = 1.6\ngamma = 1.0\n");
     expect_names(load_error("gamma", text), line_of(text, "gamma"), "freestream.gamma",

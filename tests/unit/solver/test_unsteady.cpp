@@ -321,6 +321,47 @@ TEST(DualTime, ResumingFromARestartReproducesTheUninterruptedRunBitwise) {
     EXPECT_THROW(solve_unsteady<2>(c, mesh, wrong, nullptr), InputError);
 }
 
+/// time.inner_loads_window ends a step once its loads have settled. From the freestream the
+/// first steps are a strong transient (the loads move by about 0.1 a step): every step must end
+/// by the window, in fewer inner cycles than the residual drop needs, with loads close to those
+/// of the run converged by the drop alone. Measured: 16.2 cycles a step against 66.7, loads
+/// within 0.0018 (the difference grows by about 4e-4 a step: what the window leaves of a slowly
+/// decaying error is carried on by BDF2).
+TEST(DualTime, InnerLoadsWindowEndsEachStepOnceItsLoadsSettle) {
+    const std::string steps = "steps_per_cycle = 36\nsteps = 6\ninner_cycles = 300\n"
+                              "inner_residual_drop = 6.0\n";
+    const Case deep = pitching_circle_case("circle-deep", steps);
+    const Case settled = pitching_circle_case(
+        "circle-settled", steps + "inner_loads_window = 4\ninner_loads_tolerance = 1e-4\n");
+    const CartesianMesh<2> mesh = test::mesh_of<2>(deep);
+    const UnsteadyReport d = solve_unsteady<2>(deep, mesh, UnsteadyOptions<2>{}, nullptr);
+    const UnsteadyReport s = solve_unsteady<2>(settled, mesh, UnsteadyOptions<2>{}, nullptr);
+    ASSERT_EQ(d.coefficients.size(), 6u);
+    ASSERT_EQ(s.coefficients.size(), 6u);
+    int deep_cycles = 0, settled_cycles = 0;
+    double worst = 0.0, moved = 0.0;
+    for (std::size_t k = 0; k < 6; ++k) {
+        EXPECT_FALSE(d.step_reports[k].loads_settled) << k;
+        EXPECT_TRUE(d.step_reports[k].converged) << k;
+        EXPECT_TRUE(s.step_reports[k].loads_settled) << k;
+        EXPECT_GE(s.step_reports[k].inner_cycles, 4) << k;
+        deep_cycles += d.step_reports[k].inner_cycles;
+        settled_cycles += s.step_reports[k].inner_cycles;
+        for (std::size_t j = 0; j < d.coefficients[k].size(); ++j) {
+            worst = std::max(worst, std::abs(s.coefficients[k][j] - d.coefficients[k][j]));
+            if (k > 0)
+                moved = std::max(moved, std::abs(d.coefficients[k][j] - d.coefficients[k - 1][j]));
+        }
+    }
+    EXPECT_LT(settled_cycles, deep_cycles / 2);
+    EXPECT_TRUE(table().record(settled.info.name,
+                               "max |C - C of the 6-order run|, 6 steps from the freestream, "
+                               "window 4 cycles within 1e-4",
+                               0.0, worst, 4e-3))
+        << worst << " (the loads move by up to " << moved << " a step; " << settled_cycles
+        << " inner cycles against " << deep_cycles << ")";
+}
+
 /// The steady circle of pitching_circle_case at incidence `alpha_deg`.
 Case steady_circle_case(double alpha_deg) {
     return test::solver_case("unsteady_circle-steady", R"(

@@ -1,12 +1,13 @@
 #pragma once
 /// \file
-/// When a steady run's loads have settled: a Cauchy criterion on the total load coefficients,
-/// like SU2's (CONV_CAUCHY_ELEMS, CONV_CAUCHY_EPS), in the case file as [time] loads_window
-/// and loads_tolerance. Settled means every coefficient's largest minus its smallest value
-/// over the last `cycles` cycles is at most `tolerance`, in coefficient units: an absolute
-/// span, where SU2 averages relative changes, because a side force or a yawing moment near
-/// zero has no useful relative change. It says the loads stopped moving, not that the
-/// residual converged (docs/solver.md, "Stopping on settled loads").
+/// When loads have settled: a Cauchy criterion on the total load coefficients, like SU2's
+/// (CONV_CAUCHY_ELEMS, CONV_CAUCHY_EPS). A steady run uses it over its cycles ([time]
+/// loads_window, loads_tolerance), a dual-time run over each physical step's inner cycles
+/// ([time] inner_loads_window, inner_loads_tolerance). Settled means every coefficient's
+/// largest minus its smallest value over the last `cycles` cycles is at most `tolerance`, in
+/// coefficient units: an absolute span, where SU2 averages relative changes, because a side
+/// force or a yawing moment near zero has no useful relative change. It says the loads stopped
+/// moving, not that the residual converged (docs/solver.md, "Stopping on settled loads").
 
 #include <algorithm>
 #include <cmath>
