@@ -4,6 +4,7 @@
 #include "common/log/progress.hpp"
 #include "solver/adaptation/refine_sensor.hpp"
 #include "solver/loads/loads.hpp"
+#include "solver/loads/loads_window.hpp"
 #include "solver/mesh/flow_levels.hpp"
 #include "solver/mesh/small_cell_merging.hpp"
 #include "solver/multigrid/multigrid.hpp"
@@ -13,7 +14,6 @@
 #include "solver/output/vtk_solution.hpp"
 #include "solver/session/flow_session.hpp"
 #include "solver/settings.hpp"
-#include "solver/loads/loads_window.hpp"
 
 #include "common/log/log.hpp"
 

@@ -1,8 +1,8 @@
 // Verification of the steady solver against exact solutions: uniform flow preserved on meshes
 // with refinement jumps; the oblique shock of a 2D wedge; (more in test_steady_3d.cpp).
 #include "common/cli/program.hpp"
-#include "solver/mesh/flow_levels.hpp"
 #include "solver/loads/loads_window.hpp"
+#include "solver/mesh/flow_levels.hpp"
 #include "solver/steady/steady_solver.hpp"
 #include "tests/support/fpe.hpp"
 #include "tests/support/validation_table.hpp"
