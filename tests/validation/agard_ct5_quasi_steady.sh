@@ -22,12 +22,13 @@ k=${1:-0.0001}
 . "$top/tests/validation/rm1_cases.sh"
 validation_work agard_ct5_quasi_steady
 
-# The pitching case at k, one cycle of 12 steps, deep inner convergence.
+# The pitching case at k, one cycle of 12 steps, deep inner convergence (4 orders a step, not
+# the case's settled-loads window).
 dir=$work/pitching
 mkdir -p "$dir"
 sed -e "s/^reduced_frequency = .*/reduced_frequency = $k/" \
     -e "s/^steps_per_cycle = .*/steps_per_cycle = 12\ninner_cycles = 300\ninner_residual_drop = 4/" \
-    -e "s/^oscillations = .*/oscillations = 1/" \
+    -e "s/^oscillations = .*/oscillations = 1/" -e "/^inner_loads_/d" \
     "$top/cases/agard-ct5-domain/case.toml" | write_if_changed "$dir/case.toml"
 grep -q "^reduced_frequency = $k\$" "$dir/case.toml" && grep -q "^inner_cycles = 300" "$dir/case.toml" ||
   { echo "case edit failed: $dir/case.toml" >&2; exit 1; }
