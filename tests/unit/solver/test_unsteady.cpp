@@ -3,6 +3,7 @@
 // pitches), temporal order on a convected isentropic vortex, restarts.
 #include "common/core/error.hpp"
 #include "mesher/build_mesh.hpp"
+#include "solver/loads/loads.hpp"
 #include "solver/mesh/flow_levels.hpp"
 #include "solver/motion/face_motion.hpp"
 #include "solver/steady/steady_solver.hpp"
@@ -17,11 +18,13 @@
 
 #include <iostream>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <iterator>
 #include <numbers>
 #include <set>
+#include <sstream>
 
 namespace cartwheel {
 namespace {
@@ -418,6 +421,172 @@ TEST(DualTime, ACirclePitchingAboutItsCentreKeepsItsSteadyLoads) {
                                "max |CL, CD - steady at the same incidence|, k 0.5, 10 deg", 0.0,
                                worst, 0.06))
         << worst << " (the loads themselves move by " << spread << ")";
+}
+
+/// A body of revolution (hemisphere nose, diameter 1, length 4, 32 facets round) at M 1.6 and
+/// incidence `alpha_deg`, in a domain whose cells and box map onto themselves under a quarter
+/// turn about the body's axis (as does the body). `more` is appended: a motion and a [time]
+/// table.
+Case body_of_revolution_case(const std::string& name, double alpha_deg, const std::string& more) {
+    return solver_case("unsteady_" + name, R"(
+[case]
+name = "body-of-revolution"
+dimension = 3
+[geometry]
+max_level = 5
+[[geometry.part]]
+shape = "body_of_revolution"
+nose = "cone"
+half_angle = 20.0
+nose_tip = [0.0, 0.0, 0.0]
+diameter = 1.0
+length = 4.0
+azimuthal_segments = 32
+axial_spacing = 0.25
+[domain]
+lo = [-4.0, -4.0, -4.0]
+hi = [8.0, 4.0, 4.0]
+root_cells = [3, 2, 2]
+base_level = 2
+[freestream]
+mach = 1.6
+alpha_deg = )" + std::to_string(alpha_deg) + R"(
+temperature_k = 288.15
+[reference]
+length = 1.0
+length_m = 0.1
+area = 0.7853981633974483
+moment_centre = [2.0, 0.0, 0.0]
+)" + more);
+}
+
+/// The columns `names` of every row of a solver CSV table.
+std::vector<std::vector<double>> csv_columns(const std::filesystem::path& path,
+                                             const std::vector<std::string>& names) {
+    std::ifstream in(path);
+    std::string line;
+    std::getline(in, line);
+    std::vector<std::string> header;
+    for (std::stringstream s(line); std::getline(s, line, ',');) header.push_back(line);
+    std::vector<std::size_t> at;
+    for (const auto& name : names) {
+        const auto found = std::find(header.begin(), header.end(), name);
+        EXPECT_NE(found, header.end()) << path << " has no column " << name;
+        at.push_back(static_cast<std::size_t>(found - header.begin()));
+    }
+    std::vector<std::vector<double>> rows;
+    while (std::getline(in, line)) {
+        std::vector<double> values;
+        for (std::stringstream s(line); std::getline(s, line, ',');)
+            values.push_back(std::stod(line));
+        std::vector<double> row;
+        for (std::size_t i : at) row.push_back(values.at(i));
+        rows.push_back(row);
+    }
+    return rows;
+}
+
+/// body_of_revolution_case's steady flow at `alpha_deg` (7 orders) and its loads, and the loads
+/// of the same body rolling from it at `hz`, `per_revolution` steps a revolution, for a quarter
+/// revolution (BDF2, 4 orders a step): per step in the non-rolling frame and in the rolling
+/// body axes (forces.csv's rolling_* columns).
+struct RollingBody {
+    std::filesystem::path restart;
+    std::vector<double> steady;
+};
+struct RollingLoads {
+    std::vector<std::vector<double>> non_rolling, body;
+};
+RollingBody steady_body(const CartesianMesh<3>& mesh, double alpha_deg) {
+    const std::string name = "bor-steady-" + std::to_string(static_cast<int>(alpha_deg));
+    const Case c =
+        body_of_revolution_case(name, alpha_deg, "[time]\ncycles = 600\nresidual_drop = 7.0\n");
+    SteadyOptions s;
+    s.output_folder = test::scratch_dir("unsteady_" + name + "-run");
+    const SteadyReport r = solve_steady<3>(c, mesh, s, nullptr);
+    EXPECT_TRUE(r.converged) << name;
+    return {s.output_folder / "restart.cwr", r.coefficients};
+}
+RollingLoads rolling_loads(const CartesianMesh<3>& mesh, double alpha_deg, const RollingBody& start,
+                           double hz, int per_revolution) {
+    const std::string name = "bor-" + std::to_string(static_cast<int>(alpha_deg)) + "-" +
+                             std::to_string(static_cast<int>(hz)) + "-" +
+                             std::to_string(per_revolution);
+    const int steps = per_revolution / 4;
+    const Case c = body_of_revolution_case(
+        name, alpha_deg,
+        "[motion.roll]\nfrequency_hz = " + std::to_string(hz) +
+            "\n[time]\nmode = \"unsteady\"\nsteps_per_revolution = " +
+            std::to_string(per_revolution) + "\nsteps = " + std::to_string(steps) +
+            "\ninner_cycles = 100\ninner_residual_drop = 4.0\n");
+    UnsteadyOptions<3> u;
+    u.restart_from = start.restart;
+    u.output_folder = test::scratch_dir("unsteady_" + name + "-run");
+    const UnsteadyReport r = solve_unsteady<3>(c, mesh, u, nullptr);
+    EXPECT_EQ(r.coefficients.size(), static_cast<std::size_t>(steps)) << name;
+    std::vector<std::string> body_columns;
+    for (const auto& n : load_coefficient_names(3)) body_columns.push_back("rolling_" + n);
+    return {r.coefficients, csv_columns(u.output_folder / "forces.csv", body_columns)};
+}
+
+TEST(DualTime, ABodyOfRevolutionRollingAboutItsAxisKeepsItsSteadyFlow) {
+    // From the steady flow, a quarter revolution. The exact flow is the steady one in the
+    // non-rolling frame whatever the rate (the body turns within itself).
+    const CartesianMesh<3> mesh = test::mesh_of<3>(body_of_revolution_case("bor-mesh", 0.0, ""), 4);
+    const std::vector<std::size_t> lateral{1, 2, 4, 5}; // CN, CY, Cm, Cn
+
+    // At alpha 0 the flow is steady in the body frame too: only the faceted wall's normal
+    // speeds change (omega s on a facet, s from its middle). At 10 Hz, from the second step on
+    // (the first starts the roll impulsively: CA moves by 2e-4), every coefficient stays the
+    // steady one: measured 1.1e-5 (CA, step 2; 1.7e-6 from step 4 on; Cn 1.3e-6). At 100 Hz CA
+    // moves by 2.7e-4: the facets' speeds, squared.
+    const RollingBody axial = steady_body(mesh, 0.0);
+    const RollingLoads kept = rolling_loads(mesh, 0.0, axial, 10.0, 36);
+    double axial_change = 0.0;
+    for (std::size_t step = 2; step <= kept.body.size(); ++step)
+        for (std::size_t k : {0u, 1u, 2u, 4u, 5u})
+            axial_change =
+                std::max(axial_change, std::abs(kept.body[step - 1][k] - axial.steady[k]));
+    EXPECT_TRUE(table().record("body of revolution rolling, alpha 0, 10 Hz",
+                               "max |C - steady C| in the body axes, steps 2 to 9", 0.0,
+                               axial_change, 2e-5))
+        << axial_change;
+
+    // At alpha 5 the flow turns through the mesh at the roll rate, which BDF2 follows with
+    // its error. Against the same roll at a tenth of the rate (the quasi-steady limit of the
+    // same discrete problem: orientations, cells, walls), at 100 Hz with 10, 5 and 2.5 deg a
+    // step, over the second half of the quarter turn (past the start), the largest difference
+    // D of the side force and of the yawing moment (the largest) falls as a + b dphi^2:
+    // measured CY 0.00477, 0.00214, 0.00152 and Cn 0.00437, 0.00223, 0.00173, so
+    // (D10 - D5) / (D5 - D2.5) = 4.2 and 4.3 (2 would be first order); a, about 0.0012 (CY)
+    // and 0.0016 (Cn), depends on the rate and not on the step (the moving faces' upwinding).
+    const RollingBody inclined = steady_body(mesh, 5.0);
+    const RollingLoads slow = rolling_loads(mesh, 5.0, inclined, 10.0, 36);
+    const std::vector<std::size_t> checked{2, 5}; // CY, Cn
+    auto dynamic_difference = [&](int per_revolution) {
+        const RollingLoads fast = rolling_loads(mesh, 5.0, inclined, 100.0, per_revolution);
+        const std::size_t ratio = static_cast<std::size_t>(per_revolution / 36);
+        std::vector<double> worst(checked.size(), 0.0);
+        for (std::size_t j = 0; j < checked.size(); ++j)
+            for (std::size_t s = 5; s <= 9; ++s) // roll angles 50 to 90 deg
+                worst[j] = std::max(worst[j], std::abs(fast.non_rolling[ratio * s - 1][checked[j]] -
+                                                       slow.non_rolling[s - 1][checked[j]]));
+        return worst;
+    };
+    const std::vector<double> d10 = dynamic_difference(36), d5 = dynamic_difference(72),
+                              d2 = dynamic_difference(144);
+    for (std::size_t j = 0; j < checked.size(); ++j) {
+        const std::string name = load_coefficient_names(3)[checked[j]];
+        const double observed = (d10[j] - d5[j]) / (d5[j] - d2[j]);
+        EXPECT_TRUE(table().record("body of revolution rolling, alpha 5, 100 Hz",
+                                   "(D10 - D5) / (D5 - D2.5), D: max |" + name + " - " + name +
+                                       " at 10 Hz|, roll 50 to 90 deg",
+                                   4.0, observed, 1.2))
+            << d10[j] << " " << d5[j] << " " << d2[j];
+        EXPECT_TRUE(table().record("body of revolution rolling, alpha 5, 100 Hz",
+                                   "D of " + name + " at 2.5 deg a step", 0.0, d2[j], 0.0025))
+            << d2[j];
+    }
 }
 
 TEST(DualTime, Bdf2IsSecondOrderInTimeOnAConvectedVortex) {
