@@ -107,8 +107,10 @@ template <int Dim> void Multigrid<Dim>::smooth(std::size_t k) {
             if (L.forced) rate += L.forcing[i];
             const double tau = step / L.lambda[i];
             // Dual time: c V Q at the new stage value (Melson et al.), in the denominator.
+            // One division per cell, not one per component (10% of an RM-1 W-cycle was this
+            // loop's divisions).
             const State next =
-                c > 0.0 ? State((L.q_start[i] - tau * rate) / (1.0 + tau * c * volume[i]))
+                c > 0.0 ? State((L.q_start[i] - tau * rate) * (1.0 / (1.0 + tau * c * volume[i])))
                         : State(L.q_start[i] - tau * rate);
             if (is_physical<Dim>(next)) {
                 L.q[i] = next;

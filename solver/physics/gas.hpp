@@ -70,7 +70,8 @@ template <int Dim> double internal_energy(const Conserved<Dim>& q) {
 
 /// True if `q` has a positive density and a positive pressure (any gamma).
 template <int Dim> bool is_physical(const Conserved<Dim>& q) {
-    return q[0] > 0.0 && internal_energy<Dim>(q) > 0.0;
+    // rho E - |m|^2 / 2 > 0 times 2 rho > 0: no division (the smoother checks every stage).
+    return q[0] > 0.0 && 2.0 * q[0] * q[Dim + 1] > q.template segment<Dim>(1).squaredNorm();
 }
 
 /// The freestream state for Mach number `mach` along the unit vector `direction`.
