@@ -7,13 +7,13 @@ out=$1
 dir=$out/solve
 [ -f "$dir/steps.csv" ] || { echo "solve-summary: $dir/steps.csv is missing" >&2; exit 1; }
 echo "solve summary ($dir)"
-awk -F, 'NR > 1 { n++; cycles += $3; wall += $5; remap += $6;
+awk -F, 'NR > 1 { n++; cycles += $3; wall += $5; remap += $6; settled += ($12 == 1);
                   if ($6 > 0) { remaps++; mixed += $11; if ($9 > hi) hi = $9;
                                 if (remaps == 1 || $10 < lo) lo = $10 }
                   if ($4 < min || n == 1) min = $4 }
          END { if (n == 0) { print "  no step run"; exit }
                printf "  steps               %d\n", n
-               printf "  inner cycles        %.1f per step (fewest orders reached %.2f)\n", cycles / n, min
+               printf "  inner cycles        %.1f per step (fewest orders reached %.2f; %d steps ended by settled loads)\n", cycles / n, min, settled
                printf "  wall time           %.2f s per step, %.1f s in all\n", wall / n, wall
                if (remaps > 0) {
                  printf "  remaps              %d steps, %.3f s each, %.1f%% of the wall time\n", remaps, remap / remaps, 100 * remap / wall
