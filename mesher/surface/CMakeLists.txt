@@ -8,6 +8,7 @@ cartwheel_module(NAME mesher_surface
     union_3d.cpp
     rounding_repair_2d.cpp
     rounding_repair_3d.cpp
+    rounding_weld.cpp
     inside_2d.cpp
     inside_3d.cpp
   PUBLIC_LIBS cartwheel::common

@@ -43,14 +43,22 @@
 /// otherwise an edge map per pass, passes bounded.
 
 #include "common/geometry/surface.hpp"
+#include "mesher/surface/shells.hpp"
 
 #include <cstddef>
+#include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <fmt/format.h>
 
 namespace cartwheel::surface_detail {
+
+/// Round-off scale of the repair and the weld: features up to this many ulps of the largest
+/// coordinate involved are below what rounding (half an ulp per coordinate) represents
+/// faithfully.
+constexpr double snap_ulps = 8.0;
 
 /// What repair_rounding did.
 struct RoundingRepair {
@@ -90,5 +98,34 @@ inline std::string RoundingRepair::describe(int dim) const {
 /// inside a ScopedLibraryFpEnv (CGAL's filters).
 template <int Dim>
 RoundingRepair repair_rounding(Surface<Dim>& surface, std::vector<char>& rounded, bool snap);
+
+/// The welds weld_shells found.
+struct WeldReport {
+    /// (vertex, target): the vertex is to take the target's coordinates; targets never move.
+    std::vector<std::pair<std::int32_t, std::int32_t>> moves;
+    double largest = 0.0; ///< largest coordinate change of a welded vertex
+};
+
+/// Before the Booleans of `group` (surface_union): the input vertices of two overlapping
+/// shells of `group` (`neighbours`: the overlap graph, by shell) that lie within round-off of
+/// each other (snap_ulps ulps of the group's largest coordinate, in every coordinate), to be
+/// made one point. Vertices are taken in increasing index; each is welded onto the
+/// lowest-indexed vertex of another, overlapping shell within that distance which is not
+/// welded itself, so no vertex moves by more than the tolerance and the result does not depend
+/// on the order of facets. Vertices at exactly the same point are not listed. Connectivity is
+/// unchanged, so `shells` still describes the welded surface.
+///
+/// Why: two components meant to share points (a copy turned by an exact angle about a centre
+/// that is not exactly representable, parts built from separately rounded formulas) have
+/// vertices an ulp or so apart. Their exact union then has intersection points within
+/// round-off of each other, which rounding scrambles, sometimes beyond what repair_rounding
+/// can mend, and whether it can depends on the order CGAL emits the union in. With the points
+/// made one, the two shells meet exactly at them (and facets on the same points are exactly
+/// coplanar), which the exact Booleans handle without new vertices there.
+/// A shell that only nearly touches another there (a gap of a few ulps at a vertex) would be
+/// made to touch; that is as far as the weld goes.
+template <int Dim> WeldReport weld_shells(const Surface<Dim>& surface, const ShellSet<Dim>& shells,
+                                          const std::vector<std::int32_t>& group,
+                                          const std::vector<std::vector<std::int32_t>>& neighbours);
 
 } // namespace cartwheel::surface_detail

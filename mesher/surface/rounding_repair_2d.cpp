@@ -18,9 +18,6 @@ using Point = Kernel::Point_2;
 
 Point to_point(const Vec2& v) { return Point(v.x(), v.y()); }
 
-/// See rounding_repair_3d.cpp.
-constexpr double snap_ulps = 8.0;
-
 /// One loop as the start point of each segment, in order.
 struct LoopPoint {
     Vec2 point;

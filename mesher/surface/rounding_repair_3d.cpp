@@ -29,10 +29,6 @@ std::uint64_t edge_key(std::int32_t u, std::int32_t v) {
 /// the adjacency is rebuilt). A cluster of k degenerate triangles needs at most about k passes.
 constexpr int max_passes = 200;
 
-/// Edges and heights up to this many ulps of the facet's largest coordinate are below what the
-/// rounding (half an ulp per coordinate of each new vertex) can represent faithfully.
-constexpr double snap_ulps = 8.0;
-
 class Repair3 {
   public:
     Repair3(Surface<3>& s, std::vector<char>& rounded, bool snap)

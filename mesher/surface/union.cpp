@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <memory>
 #include <numeric>
 #include <set>
 #include <string>
@@ -97,6 +98,43 @@ template <int Dim> std::size_t drop_voids(Surface<Dim>& merged) {
     return voids;
 }
 
+/// A group's rounded union after the repair (rounding_repair.hpp), with what was done.
+template <int Dim> struct Repaired {
+    surface_detail::MergedShells<Dim> merged;
+    surface_detail::RoundingRepair repair;
+    std::size_t voids = 0; ///< enclosed voids dropped
+    std::string error;     ///< "" or why the repaired union still fails check_surface
+};
+
+/// The exact repair (nothing moves), then check_surface; only if that fails, the snapping
+/// repair of features below round-off on the same rounded union, and the check again.
+template <int Dim> Repaired<Dim> repair_union(surface_detail::MergedShells<Dim> merged) {
+    Repaired<Dim> out;
+    std::string first_problem;
+    for (const bool snap : {false, true}) {
+        out.merged = merged;
+        {
+            surface_detail::ScopedLibraryFpEnv fp(surface_detail::Denormals::keep);
+            out.repair =
+                surface_detail::repair_rounding(out.merged.surface, out.merged.rounded, snap);
+        }
+        out.voids = drop_voids(out.merged.surface);
+        try {
+            surface_detail::ScopedLibraryFpEnv fp(surface_detail::Denormals::keep);
+            check_surface(out.merged.surface, "surface union");
+            return out;
+        } catch (const InputError& e) {
+            if (!snap) {
+                first_problem = e.what();
+                continue;
+            }
+            out.error = fmt::format("{} (and still after repairing {}: {})", first_problem,
+                                    out.repair.describe(Dim), e.what());
+        }
+    }
+    return out;
+}
+
 } // namespace
 
 template <int Dim> Surface<Dim> surface_union(const Surface<Dim>& surface) {
@@ -141,10 +179,32 @@ template <int Dim> Surface<Dim> surface_union(const Surface<Dim>& surface) {
     std::sort(unchanged_facets.begin(), unchanged_facets.end());
     Surface<Dim> out = extract_facets(surface, unchanged_facets);
 
+    // Input vertices of overlapping shells within round-off of each other made one point
+    // (weld_shells); the Booleans then see those points as shared, exactly.
+    Surface<Dim> welded;
+    std::unique_ptr<surface_detail::ShellBoolean<Dim>> welded_boolean;
+    const auto weld_start = std::chrono::steady_clock::now();
+    for (const auto& group : merged_groups) {
+        const surface_detail::WeldReport weld =
+            surface_detail::weld_shells(surface, shells, group, neighbours);
+        if (weld.moves.empty()) continue;
+        if (!welded_boolean) welded = surface;
+        for (const auto& [v, target] : weld.moves) welded.vertices[v] = surface.vertices[target];
+        if (!welded_boolean)
+            welded_boolean = std::make_unique<surface_detail::ShellBoolean<Dim>>(welded, shells);
+        spdlog::info("surface union of components {}: {} input vertex(es) within round-off of a "
+                     "vertex of another component welded onto it (by at most {:.2g})",
+                     component_names(surface, shells, group), weld.moves.size(), weld.largest);
+    }
+    spdlog::debug(
+        "surface union: weld test in {:.3f} s",
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - weld_start).count());
+    surface_detail::ShellBoolean<Dim>& united = welded_boolean ? *welded_boolean : boolean;
+
     for (const auto& group : merged_groups) {
         const auto batches = operand_batches(shells, group, neighbours);
         const auto boolean_start = std::chrono::steady_clock::now();
-        surface_detail::MergedShells<Dim> merged = boolean.unite(batches);
+        surface_detail::MergedShells<Dim> merged = united.unite(batches);
         const auto check_start = std::chrono::steady_clock::now();
         const std::string names = component_names(surface, shells, group);
         if (!merged.manifold)
@@ -152,37 +212,15 @@ template <int Dim> Surface<Dim> surface_union(const Surface<Dim>& surface) {
                 "surface union of components {}: the union is not a manifold surface (shells "
                 "touch along an edge or at a single point); move them apart or make them overlap",
                 names));
-        // The exact repair (nothing moves), then the check; only if that fails, the snapping
-        // repair of features below round-off on the same rounded union, and the check again.
-        const Surface<Dim> rounded_union = merged.surface;
-        std::vector<char> rounded = merged.rounded;
-        std::size_t voids = 0;
-        surface_detail::RoundingRepair repair;
-        std::string first_problem;
-        for (const bool snap : {false, true}) {
-            if (snap) {
-                merged.surface = rounded_union;
-                rounded = merged.rounded;
-            }
-            {
-                surface_detail::ScopedLibraryFpEnv fp(surface_detail::Denormals::keep);
-                repair = surface_detail::repair_rounding(merged.surface, rounded, snap);
-            }
-            voids = drop_voids(merged.surface);
-            try {
-                surface_detail::ScopedLibraryFpEnv fp(surface_detail::Denormals::keep);
-                check_surface(merged.surface, "surface union");
-                first_problem.clear();
-                break;
-            } catch (const InputError& e) {
-                if (first_problem.empty()) first_problem = e.what();
-                if (snap)
-                    throw InputError(fmt::format(
-                        "surface union of components {}: the result, after rounding its {} new "
-                        "vertices to double, is invalid: {} (and still after repairing {}: {})",
-                        names, merged.new_vertices, first_problem, repair.describe(Dim), e.what()));
-            }
-        }
+        Repaired<Dim> result = repair_union(std::move(merged));
+        if (!result.error.empty())
+            throw InputError(
+                fmt::format("surface union of components {}: the result, after rounding its {} new "
+                            "vertices to double, is invalid: {}",
+                            names, result.merged.new_vertices, result.error));
+        merged = std::move(result.merged);
+        const surface_detail::RoundingRepair& repair = result.repair;
+        const std::size_t voids = result.voids;
         if (repair.degenerate > 0 || repair.acted())
             spdlog::info("surface union of components {}: rounding its {} new vertices to double "
                          "left {}",

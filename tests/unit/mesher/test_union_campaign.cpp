@@ -23,11 +23,13 @@
 #include "tests/unit/mesher/mesh_case.hpp"
 #include "tests/unit/mesher/mesh_invariants.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <numbers>
+#include <numeric>
 #include <random>
 
 #include <fmt/format.h>
@@ -175,6 +177,7 @@ int cart3d_campaign(std::uint64_t first_seed, int count) {
     int failures = 0;
     const std::vector<std::string> files = {"bullet.tri", "bullet-components.tri",
                                             "ellipsoid-binary-le.lr4.tri"};
+    const auto start = std::chrono::steady_clock::now();
     for (int i = 0; i < count; ++i) {
         const std::uint64_t seed = first_seed + static_cast<std::uint64_t>(i);
         std::mt19937_64 rng(seed);
@@ -223,6 +226,10 @@ int cart3d_campaign(std::uint64_t first_seed, int count) {
             ADD_FAILURE() << "cart3d seed " << seed << ": " << what << "\n" << recipe;
         }
     }
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    std::printf("cart3d campaign: %d arrangements from seed %llu, %d failures, %.3f s each\n",
+                count, static_cast<unsigned long long>(first_seed), failures, seconds / count);
     spdlog::set_level(spdlog::level::info);
     return failures;
 }
@@ -300,10 +307,21 @@ int count_or(int fallback) {
     return text ? std::atoi(text) : fallback;
 }
 
+/// CAMPAIGN_FIRST_SEED overrides the first seed (to reproduce one seed, or to run a seed range
+/// of the slow set beside another: the scratch folders are named by it).
+std::uint64_t first_seed_or(std::uint64_t fallback) {
+    const char* text = std::getenv("CAMPAIGN_FIRST_SEED");
+    return text ? std::strtoull(text, nullptr, 10) : fallback;
+}
+
 } // namespace
 
-TEST(Campaign, MissileArrangementsMesh) { EXPECT_EQ(missile_campaign(1, count_or(100), true), 0); }
-TEST(Campaign, IntersectingCart3dFilesMesh) { EXPECT_EQ(cart3d_campaign(1, count_or(40)), 0); }
+TEST(Campaign, MissileArrangementsMesh) {
+    EXPECT_EQ(missile_campaign(first_seed_or(1), count_or(100), true), 0);
+}
+TEST(Campaign, IntersectingCart3dFilesMesh) {
+    EXPECT_EQ(cart3d_campaign(first_seed_or(1), count_or(40)), 0);
+}
 
 // Two copies of the bullet an ulp or so apart (the copy's vertices are centre + (v - centre),
 // which moves 764 of its 2447 vertices by rounding): nearly every facet of the union is a
@@ -327,14 +345,67 @@ TEST(Campaign, BulletAndItsCopyAnUlpApartMesh) {
     EXPECT_EQ(mesh_and_check<3>(c, a, check_surface(a, "bullet and copy")), "");
 }
 
-TEST(Campaign, TwoDimensionalArrangementsMesh) { EXPECT_EQ(campaign_2d(1, count_or(1000)), 0); }
+// Slow-set seed 100290: bullet-components.tri and a copy turned exactly 90 deg about x about
+// its box centre. Its square back part maps onto itself, 57 vertices within 3.6e-15 of the
+// original's (the centre is not exactly 0), so the two copies nearly coincide there. Without
+// the weld, the repair mended the rounded union or not depending on the order CGAL emits it
+// in (which depends on heap addresses: its box intersection breaks ties by box address); with
+// the 57 vertices welded it meshes. Checked for several facet orders of the input (4, or
+// CAMPAIGN_COUNT), so that a pass does not rest on one order.
+TEST(Campaign, BulletComponentsAndItsQuarterTurnMesh) {
+    test::FpeTrapsOff traps;
+    const Triangulation a = read_surface(test::shared_dir() / "data/cart3d/bullet-components.tri");
+    Triangulation b = a;
+    for (auto& comp : b.components) {
+        comp.name += "_copy";
+        comp.tag += 1000;
+    }
+    const Bounds<3> box = bounds(a);
+    const Vec3 centre = (box.lo + box.hi) / 2.0;
+    Eigen::Matrix3d turn;
+    turn << 1, 0, 0, 0, 0, -1, 0, 1, 0;
+    for (Vec3& v : b.vertices) v = centre + turn * (v - centre);
+    Triangulation both = a;
+    both.append(b);
+    const Case c =
+        test::mesh_case_3d("campaign_bullet_quarter", 6, "[[geometry.part]]\nshape = \"sphere\"\n",
+                           {"[-13.5, -18.0, -18.0]", "[22.5, 18.0, 18.0]", "[1, 1, 1]"});
+    std::mt19937_64 rng(23);
+    const int orders = count_or(4);
+    for (int order = 0; order < orders; ++order) {
+        Triangulation shuffled = both;
+        if (order > 0) {
+            std::vector<std::size_t> perm(both.facets.size());
+            std::iota(perm.begin(), perm.end(), std::size_t{0});
+            std::shuffle(perm.begin(), perm.end(), rng);
+            for (std::size_t i = 0; i < perm.size(); ++i) {
+                auto f = both.facets[perm[i]];
+                std::rotate(f.begin(), f.begin() + static_cast<long>(i % 3), f.end());
+                shuffled.facets[i] = f;
+                shuffled.facet_component[i] = both.facet_component[perm[i]];
+            }
+        }
+        std::string what;
+        try {
+            what =
+                mesh_and_check<3>(c, shuffled, check_surface(shuffled, "bullet and turned copy"));
+        } catch (const std::exception& e) {
+            what = e.what();
+        }
+        EXPECT_EQ(what, "") << "facet order " << order;
+    }
+}
+
+TEST(Campaign, TwoDimensionalArrangementsMesh) {
+    EXPECT_EQ(campaign_2d(first_seed_or(1), count_or(1000)), 0);
+}
 
 TEST(CampaignSlow, DISABLED_MissileArrangementsMesh) {
-    EXPECT_EQ(missile_campaign(100001, count_or(1500), false), 0);
+    EXPECT_EQ(missile_campaign(first_seed_or(100001), count_or(1500), false), 0);
 }
 TEST(CampaignSlow, DISABLED_IntersectingCart3dFilesMesh) {
-    EXPECT_EQ(cart3d_campaign(100001, count_or(400)), 0);
+    EXPECT_EQ(cart3d_campaign(first_seed_or(100001), count_or(400)), 0);
 }
 TEST(CampaignSlow, DISABLED_TwoDimensionalArrangementsMesh) {
-    EXPECT_EQ(campaign_2d(100001, count_or(20000)), 0);
+    EXPECT_EQ(campaign_2d(first_seed_or(100001), count_or(20000)), 0);
 }
