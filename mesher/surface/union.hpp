@@ -18,7 +18,15 @@
 ///   Boolean set operations (Polygon_set_2, exact kernel) in 2D. A shell inside another
 ///   vanishes; an enclosed void of the union (fluid sealed off from the far field, a boundary
 ///   of negative volume) is dropped, since no fluid cell can reach it.
-/// Output order: the unchanged shells' facets in input order, then each merged group.
+/// Output order: the unchanged shells' facets in input order, then each merged group, in 3D
+/// in an order that depends on its geometry only (vertices by coordinates, facets by vertices:
+/// CGAL's own order depends on heap addresses, so the same input gives the same output in every
+/// build and run).
+///
+/// Welding: before the Booleans of a group, input vertices of two overlapping shells that lie
+/// within round-off of each other (8 ulps of the group's largest coordinate) are made one
+/// point (weld_shells, rounding_repair.hpp; logged), so the union meets them exactly instead
+/// of making new vertices within round-off of them.
 ///
 /// Exactness: all topological decisions are exact (CGAL's exact predicates, and exact
 /// constructions of the intersection points while the split facets are retriangulated). The
@@ -30,7 +38,7 @@
 /// if the group still fails check_surface, by snapping new vertices within 8 ulps onto their
 /// neighbours. What was repaired is logged. Every merged group is re-checked with
 /// check_surface and an InputError is thrown if it is still invalid. Input vertices keep their
-/// exact coordinates.
+/// exact coordinates, except welded ones, which take those of the vertex they are welded onto.
 
 #include "common/geometry/surface.hpp"
 

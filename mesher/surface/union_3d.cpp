@@ -19,9 +19,14 @@
 #include <CGAL/Polygon_mesh_processing/intersection.h>
 #include <CGAL/Surface_mesh.h>
 
+#include <algorithm>
+#include <array>
 #include <map>
+#include <numeric>
 #include <stdexcept>
 #include <unordered_set>
+#include <utility>
+#include <vector>
 
 #include <fmt/format.h>
 
@@ -101,6 +106,85 @@ struct PointHash {
         return h(p.x()) ^ (h(p.y()) * 3) ^ (h(p.z()) * 7);
     }
 };
+
+/// Puts the union in an order that depends on its geometry only: vertices sorted by their
+/// coordinates (ties, coincident vertices that rounding made, by the sorted coordinates of
+/// their neighbours), each facet turned (cyclically: orientation kept) to start at its
+/// lowest vertex, facets sorted by their vertices and component. CGAL emits the corefined
+/// union in an order that depends on heap addresses (its box intersection breaks ties by the
+/// boxes' addresses), so without this the same input could mesh differently from one build or
+/// run to the next, and the rounding repair, which works in facet order, could succeed or not.
+void canonical_order(MergedShells<3>& merged) {
+    Surface<3>& s = merged.surface;
+    const std::size_t n = s.vertices.size();
+    const auto less_point = [](const Vec3& a, const Vec3& b) {
+        if (a.x() != b.x()) return a.x() < b.x();
+        if (a.y() != b.y()) return a.y() < b.y();
+        return a.z() < b.z();
+    };
+    std::vector<std::int32_t> order(n);
+    std::iota(order.begin(), order.end(), 0);
+    std::sort(order.begin(), order.end(), [&](std::int32_t a, std::int32_t b) {
+        if (less_point(s.vertices[a], s.vertices[b])) return true;
+        if (less_point(s.vertices[b], s.vertices[a])) return false;
+        return merged.rounded[a] < merged.rounded[b];
+    });
+    // Runs of coincident vertices (rare: rounding onto one point) ordered by their neighbours.
+    std::vector<std::vector<std::int32_t>> vertex_facets;
+    for (std::size_t i = 0; i + 1 < n; ++i) {
+        if (s.vertices[order[i]] != s.vertices[order[i + 1]]) continue;
+        if (vertex_facets.empty()) {
+            vertex_facets.resize(n);
+            for (std::size_t f = 0; f < s.facets.size(); ++f)
+                for (std::int32_t v : s.facets[f])
+                    vertex_facets[v].push_back(static_cast<std::int32_t>(f));
+        }
+        std::size_t j = i + 1;
+        while (j + 1 < n && s.vertices[order[j + 1]] == s.vertices[order[i]]) ++j;
+        std::vector<std::pair<std::vector<std::array<double, 3>>, std::int32_t>> keyed;
+        for (std::size_t k = i; k <= j; ++k) {
+            std::vector<std::array<double, 3>> key;
+            for (std::int32_t f : vertex_facets[order[k]])
+                for (std::int32_t w : s.facets[f])
+                    if (w != order[k])
+                        key.push_back({s.vertices[w].x(), s.vertices[w].y(), s.vertices[w].z()});
+            std::sort(key.begin(), key.end());
+            keyed.emplace_back(std::move(key), order[k]);
+        }
+        std::stable_sort(keyed.begin(), keyed.end(), [&](const auto& a, const auto& b) {
+            if (merged.rounded[a.second] != merged.rounded[b.second])
+                return merged.rounded[a.second] < merged.rounded[b.second];
+            return a.first < b.first;
+        });
+        for (std::size_t k = i; k <= j; ++k) order[k] = keyed[k - i].second;
+        i = j;
+    }
+    std::vector<std::int32_t> index(n);
+    Surface<3> sorted;
+    sorted.components = s.components;
+    sorted.vertices.reserve(n);
+    std::vector<char> rounded(n);
+    for (std::size_t k = 0; k < n; ++k) {
+        index[order[k]] = static_cast<std::int32_t>(k);
+        sorted.vertices.push_back(s.vertices[order[k]]);
+        rounded[k] = merged.rounded[order[k]];
+    }
+    std::vector<std::pair<Surface<3>::Facet, std::int32_t>> facets;
+    facets.reserve(s.facets.size());
+    for (std::size_t f = 0; f < s.facets.size(); ++f) {
+        Surface<3>::Facet t = s.facets[f];
+        for (auto& v : t) v = index[v];
+        std::rotate(t.begin(), std::min_element(t.begin(), t.end()), t.end());
+        facets.emplace_back(t, s.facet_component[f]);
+    }
+    std::sort(facets.begin(), facets.end());
+    for (const auto& [t, c] : facets) {
+        sorted.facets.push_back(t);
+        sorted.facet_component.push_back(c);
+    }
+    s = std::move(sorted);
+    merged.rounded = std::move(rounded);
+}
 
 } // namespace
 
@@ -192,6 +276,7 @@ MergedShells<3> ShellBoolean<3>::unite(const std::vector<std::vector<std::int32_
         merged.surface.facets.push_back(facet);
         merged.surface.facet_component.push_back(comp[face]);
     }
+    canonical_order(merged);
     return merged;
 }
 
