@@ -55,7 +55,8 @@ run_case() { # name threads
   eval "time_${name//[.-]/_}_$threads=$t"
 }
 
-echo "mesher on RM-1, median of $repeat runs (mesh build; the file write is not included)"
+grep -qw avx512f /proc/cpuinfo && simd=AVX-512 || { grep -qw avx2 /proc/cpuinfo && simd=AVX2 || simd=baseline; }
+echo "mesher on RM-1, median of $repeat runs (mesh build; the file write is not included); $simd, load $(cut -d' ' -f1-3 /proc/loadavg)"
 run_case rm1-1M 1
 run_case rm1-1M 2
 run_case rm1-3.4M 2
