@@ -184,10 +184,15 @@ template <int Dim> Surface<Dim> surface_union(const Surface<Dim>& surface) {
     Surface<Dim> welded;
     std::unique_ptr<surface_detail::ShellBoolean<Dim>> welded_boolean;
     const auto weld_start = std::chrono::steady_clock::now();
-    for (const auto& group : merged_groups) {
+    std::vector<std::string> weld_notes(merged_groups.size()); // for the errors below
+    for (std::size_t g = 0; g < merged_groups.size(); ++g) {
+        const auto& group = merged_groups[g];
         const surface_detail::WeldReport weld =
             surface_detail::weld_shells(surface, shells, group, neighbours);
         if (weld.moves.empty()) continue;
+        weld_notes[g] = fmt::format(" ({} input vertex(es) welded within round-off onto another "
+                                    "component's, by at most {:.2g})",
+                                    weld.moves.size(), weld.largest);
         if (!welded_boolean) welded = surface;
         for (const auto& [v, target] : weld.moves) welded.vertices[v] = surface.vertices[target];
         if (!welded_boolean)
@@ -201,23 +206,30 @@ template <int Dim> Surface<Dim> surface_union(const Surface<Dim>& surface) {
         std::chrono::duration<double>(std::chrono::steady_clock::now() - weld_start).count());
     surface_detail::ShellBoolean<Dim>& united = welded_boolean ? *welded_boolean : boolean;
 
-    for (const auto& group : merged_groups) {
+    for (std::size_t g = 0; g < merged_groups.size(); ++g) {
+        const auto& group = merged_groups[g];
         const auto batches = operand_batches(shells, group, neighbours);
         const auto boolean_start = std::chrono::steady_clock::now();
-        surface_detail::MergedShells<Dim> merged = united.unite(batches);
+        surface_detail::MergedShells<Dim> merged;
+        try {
+            merged = united.unite(batches);
+        } catch (const InputError& e) {
+            if (weld_notes[g].empty()) throw;
+            throw InputError(std::string(e.what()) + weld_notes[g]);
+        }
         const auto check_start = std::chrono::steady_clock::now();
         const std::string names = component_names(surface, shells, group);
         if (!merged.manifold)
             throw InputError(fmt::format(
                 "surface union of components {}: the union is not a manifold surface (shells "
-                "touch along an edge or at a single point); move them apart or make them overlap",
-                names));
+                "touch along an edge or at a single point){}; move them apart or make them overlap",
+                names, weld_notes[g]));
         Repaired<Dim> result = repair_union(std::move(merged));
         if (!result.error.empty())
             throw InputError(
                 fmt::format("surface union of components {}: the result, after rounding its {} new "
-                            "vertices to double, is invalid: {}",
-                            names, result.merged.new_vertices, result.error));
+                            "vertices to double, is invalid: {}{}",
+                            names, result.merged.new_vertices, result.error, weld_notes[g]));
         merged = std::move(result.merged);
         const surface_detail::RoundingRepair& repair = result.repair;
         const std::size_t voids = result.voids;

@@ -324,8 +324,10 @@ TEST(Campaign, IntersectingCart3dFilesMesh) {
 }
 
 // Two copies of the bullet an ulp or so apart (the copy's vertices are centre + (v - centre),
-// which moves 764 of its 2447 vertices by rounding): nearly every facet of the union is a
-// sliver below round-off; the exact stage of the repair mends it.
+// which moves 764 of its 2447 vertices by rounding). Unwelded, nearly every facet of the exact
+// union is a sliver below round-off (the exact stage of the repair mended it: 32 collapses,
+// 7 flips); now the 764 vertices are welded back onto the original's and the union is the
+// bullet itself, with no new vertex.
 TEST(Campaign, BulletAndItsCopyAnUlpApartMesh) {
     test::FpeTrapsOff traps;
     Triangulation a = read_surface(test::shared_dir() / "data/cart3d/bullet.tri");

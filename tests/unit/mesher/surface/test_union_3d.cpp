@@ -180,6 +180,26 @@ TEST(SurfaceUnion3d, UnchangedShellsKeepCoordinatesBesideAMergedGroup) {
     for (std::size_t f = n; f < u.facets.size(); ++f) EXPECT_NE(u.facet_component[f], 0);
 }
 
+TEST(SurfaceUnion3d, CopyAnUlpOffIsWeldedOntoTheOriginal) {
+    // The copy's vertices are c + (v - c): rounding moves some of them by an ulp. They are
+    // welded onto the original's, so the union is the original sphere itself: no new vertex,
+    // the same points, triangles and volume.
+    FpeTrapsOff traps;
+    const Triangulation a = sphere("a", Vec3(1.25, 0.75, 0.5), 0.5, 3);
+    Triangulation b = sphere("b", Vec3(1.25, 0.75, 0.5), 0.5, 3);
+    const Vec3 c(0.1, 0.2, 0.3);
+    for (Vec3& v : b.vertices) v = c + (v - c);
+    ASSERT_NE(a.vertices, b.vertices);
+    Triangulation s = a;
+    s.append(b);
+    const Triangulation u = surface_union(s);
+    EXPECT_EQ(checked(u).shells.size(), 1u);
+    EXPECT_EQ(u.facets.size(), a.facets.size());
+    for (const Vec3& v : u.vertices)
+        EXPECT_NE(std::find(a.vertices.begin(), a.vertices.end(), v), a.vertices.end());
+    EXPECT_DOUBLE_EQ(enclosed_volume(u), enclosed_volume(a));
+}
+
 TEST(SurfaceUnion3d, ShellInsideAnotherVanishes) {
     Triangulation s = sphere("outer", Vec3(0, 0, 0), 1.0, 3);
     s.append(sphere("inner", Vec3(0.1, 0.0, 0.0), 0.3, 3));
