@@ -103,6 +103,17 @@ std::string random_missile(std::uint64_t seed, bool light) {
 
 const test::TestDomain missile_domain{"[-6.0, -8.0, -8.0]", "[26.0, 8.0, 8.0]", "[2, 1, 1]"};
 
+/// A copy of `a` whose components are named NAME_copy and tagged 1000 higher, to be appended
+/// to `a` as other components.
+Triangulation renamed_copy(const Triangulation& a) {
+    Triangulation b = a;
+    for (auto& comp : b.components) {
+        comp.name += "_copy";
+        comp.tag += 1000;
+    }
+    return b;
+}
+
 /// Meshes `surface` (checked: `report`) in the domain of `c` and checks the invariants;
 /// returns "" or what failed.
 template <int Dim> std::string mesh_and_check(const Case& c, const Surface<Dim>& surface,
@@ -194,8 +205,7 @@ int cart3d_campaign(std::uint64_t first_seed, int count) {
         try {
             test::FpeTrapsOff traps;
             Triangulation a = read_surface(test::shared_dir() / "data/cart3d" / file);
-            Triangulation b = a;
-            for (auto& comp : b.components) comp.name += "_copy";
+            Triangulation b = renamed_copy(a);
             const Bounds<3> box = bounds(a);
             const Vec3 centre = (box.lo + box.hi) / 2.0;
             const double size = (box.hi - box.lo).maxCoeff();
@@ -208,7 +218,6 @@ int cart3d_campaign(std::uint64_t first_seed, int count) {
             if (angle != 0.0)
                 for (Vec3& v : b.vertices) v = centre + turn * (v - centre);
             for (Vec3& v : b.vertices) v += shift * size * Vec3::Unit(shift_axis);
-            for (auto& c : b.components) c.tag += 1000;
             a.append(b);
             const Vec3 lo = centre - Vec3::Constant(2.0 * size);
             const Vec3 hi = centre + Vec3::Constant(2.0 * size);
@@ -331,11 +340,7 @@ TEST(Campaign, IntersectingCart3dFilesMesh) {
 TEST(Campaign, BulletAndItsCopyAnUlpApartMesh) {
     test::FpeTrapsOff traps;
     Triangulation a = read_surface(test::shared_dir() / "data/cart3d/bullet.tri");
-    Triangulation b = a;
-    for (auto& comp : b.components) {
-        comp.name += "_copy";
-        comp.tag += 1000;
-    }
+    Triangulation b = renamed_copy(a);
     const Bounds<3> box = bounds(a);
     const Vec3 centre = (box.lo + box.hi) / 2.0;
     for (Vec3& v : b.vertices) v = centre + (v - centre);
@@ -357,11 +362,7 @@ TEST(Campaign, BulletAndItsCopyAnUlpApartMesh) {
 TEST(Campaign, BulletComponentsAndItsQuarterTurnMesh) {
     test::FpeTrapsOff traps;
     const Triangulation a = read_surface(test::shared_dir() / "data/cart3d/bullet-components.tri");
-    Triangulation b = a;
-    for (auto& comp : b.components) {
-        comp.name += "_copy";
-        comp.tag += 1000;
-    }
+    Triangulation b = renamed_copy(a);
     const Bounds<3> box = bounds(a);
     const Vec3 centre = (box.lo + box.hi) / 2.0;
     Eigen::Matrix3d turn;
