@@ -533,7 +533,6 @@ TEST(DualTime, ABodyOfRevolutionRollingAboutItsAxisKeepsItsSteadyFlow) {
     // From the steady flow, a quarter revolution. The exact flow is the steady one in the
     // non-rolling frame whatever the rate (the body turns within itself).
     const CartesianMesh<3> mesh = test::mesh_of<3>(body_of_revolution_case("bor-mesh", 0.0, ""), 4);
-    const std::vector<std::size_t> lateral{1, 2, 4, 5}; // CN, CY, Cm, Cn
 
     // At alpha 0 the flow is steady in the body frame too: only the faceted wall's normal
     // speeds change (omega s on a facet, s from its middle). At 10 Hz, from the second step on
