@@ -40,6 +40,15 @@ std::vector<double> load_coefficients(int dimension, const ForceMoment& l, const
     return {cn, ca, cm, cn * std::cos(a) - ca * std::sin(a), ca * std::cos(a) + cn * std::sin(a)};
 }
 
+LoadReference load_reference(const Case& c, double alpha_deg) {
+    LoadReference r;
+    r.dynamic_pressure = 0.5 * c.freestream.mach * c.freestream.mach;
+    r.area = c.reference.area;
+    r.length = c.reference.length;
+    r.alpha_deg = alpha_deg;
+    return r;
+}
+
 std::vector<std::string> load_coefficient_names(int dimension) {
     if (dimension == 3) return {"CA", "CN", "CY", "Cl", "Cm", "Cn"};
     return {"CN", "CA", "Cm", "CL", "CD"};

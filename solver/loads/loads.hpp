@@ -16,6 +16,7 @@
 /// - 2D: C_A = F_x, C_N = F_y, C_m = -M_z (nose up); wind axes: C_D = C_A cos a + C_N sin a,
 ///   C_L = C_N cos a - C_A sin a, a the angle of attack.
 
+#include "common/casefile/case.hpp"
 #include "solver/discretization/level_residual.hpp"
 
 #include <string>
@@ -46,6 +47,10 @@ struct LoadReference {
     double length = 1.0;
     double alpha_deg = 0.0; ///< for the 2D wind axes
 };
+
+/// The reference of case `c`'s coefficients (q_inf of its Mach number, its reference area and
+/// length) at incidence `alpha_deg` (the 2D wind axes).
+LoadReference load_reference(const Case& c, double alpha_deg);
 
 /// Coefficients of one force-moment pair: 3D {CA, CN, CY, Cl, Cm, Cn}; 2D {CN, CA, Cm, CL, CD}
 /// (the column order of forces.csv, DESIGN.md).

@@ -86,11 +86,7 @@ template <int Dim> SteadyReport solve_steady_on(const Case& c, const CartesianMe
                     forces_columns(Dim, report.coefficient_names, components));
     const std::filesystem::path restart_path = options.output_folder / "restart.cwr";
 
-    LoadReference reference;
-    reference.dynamic_pressure = 0.5 * c.freestream.mach * c.freestream.mach;
-    reference.area = c.reference.area;
-    reference.length = c.reference.length;
-    reference.alpha_deg = c.freestream.alpha_deg;
+    const LoadReference reference = load_reference(c, c.freestream.alpha_deg);
     const double delta_deg =
         c.motion.canards && c.motion.canards->mode == CanardSettings::Mode::fixed
             ? c.motion.canards->fixed_deg

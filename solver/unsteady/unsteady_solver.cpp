@@ -503,11 +503,7 @@ UnsteadyReport run_dual_time(const Case& c, const CartesianMesh<Dim>* single_mes
             sr.step = step + 1;
             sr.time_nd = t1 * to_nd;
             double first = 0.0;
-            LoadReference reference;
-            reference.dynamic_pressure = 0.5 * c.freestream.mach * c.freestream.mach;
-            reference.area = c.reference.area;
-            reference.length = c.reference.length;
-            reference.alpha_deg = m1.incidence_deg;
+            const LoadReference reference = load_reference(c, m1.incidence_deg);
             // The loads of the last fine residual (the cycle's smoothed state), for the window.
             LoadsWindow settling(static_cast<std::size_t>(c.time.inner_loads_window),
                                  c.time.inner_loads_tolerance);
