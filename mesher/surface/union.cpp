@@ -181,8 +181,9 @@ template <int Dim> Surface<Dim> surface_union(const Surface<Dim>& surface) {
 
     // Input vertices of overlapping shells within round-off of each other made one point
     // (weld_shells); the Booleans then see those points as shared, exactly.
+    // Groups share no shell, so each group's moves read the input's coordinates.
     Surface<Dim> welded;
-    std::unique_ptr<surface_detail::ShellBoolean<Dim>> welded_boolean;
+    bool any_weld = false;
     const auto weld_start = std::chrono::steady_clock::now();
     std::vector<std::string> weld_notes(merged_groups.size()); // for the errors below
     for (std::size_t g = 0; g < merged_groups.size(); ++g) {
@@ -193,10 +194,9 @@ template <int Dim> Surface<Dim> surface_union(const Surface<Dim>& surface) {
         weld_notes[g] = fmt::format(" ({} input vertex(es) welded within round-off onto another "
                                     "component's, by at most {:.2g})",
                                     weld.moves.size(), weld.largest);
-        if (!welded_boolean) welded = surface;
+        if (!any_weld) welded = surface;
+        any_weld = true;
         for (const auto& [v, target] : weld.moves) welded.vertices[v] = surface.vertices[target];
-        if (!welded_boolean)
-            welded_boolean = std::make_unique<surface_detail::ShellBoolean<Dim>>(welded, shells);
         spdlog::info("surface union of components {}: {} input vertex(es) within round-off of a "
                      "vertex of another component welded onto it (by at most {:.2g})",
                      component_names(surface, shells, group), weld.moves.size(), weld.largest);
@@ -204,6 +204,8 @@ template <int Dim> Surface<Dim> surface_union(const Surface<Dim>& surface) {
     spdlog::debug(
         "surface union: weld test in {:.3f} s",
         std::chrono::duration<double>(std::chrono::steady_clock::now() - weld_start).count());
+    std::unique_ptr<surface_detail::ShellBoolean<Dim>> welded_boolean =
+        any_weld ? std::make_unique<surface_detail::ShellBoolean<Dim>>(welded, shells) : nullptr;
     surface_detail::ShellBoolean<Dim>& united = welded_boolean ? *welded_boolean : boolean;
 
     for (std::size_t g = 0; g < merged_groups.size(); ++g) {
