@@ -5,6 +5,7 @@
 #include <cstddef>
 #include <filesystem>
 #include <string>
+#include <sys/types.h>
 #include <vector>
 
 namespace cartwheel::test {
@@ -18,6 +19,15 @@ struct Shell {
 Shell sh(const std::string& command);
 
 std::string slurp(const std::filesystem::path& p);
+
+/// Starts `command` (/bin/sh, output discarded) as the leader of a new process group, so that
+/// kill(-group, SIG) reaches make and every child it started; returns the group's id.
+pid_t start_group(const std::string& command);
+
+/// Waits (at most `seconds`) until no process of `group` is left: after a signal to a group,
+/// children that handle it (the solver writes its restart on SIGTERM) outlive their parents.
+/// Returns false if some are still running at the deadline.
+bool wait_until_group_gone(pid_t group, double seconds);
 
 /// The words of make variable `name` (`NAME := ...`, backslash continuations) in `file`.
 std::vector<std::string> make_words(const std::filesystem::path& file, const std::string& name);

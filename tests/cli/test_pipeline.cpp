@@ -63,20 +63,6 @@ echo "stand-in remap: 12 non-zeros, 3 swept cells"
 
 fs::file_time_type mtime(const fs::path& p) { return fs::last_write_time(p); }
 
-/// Starts `command` in a process group of its own (so that one kill reaches make and its
-/// children); returns its pid, which is the group's id.
-pid_t start_group(const std::string& command) {
-    const pid_t pid = ::fork();
-    if (pid == 0) {
-        ::setpgid(0, 0);
-        ::execl("/bin/sh", "sh", "-c", (command + " >/dev/null 2>&1").c_str(),
-                static_cast<char*>(nullptr));
-        ::_exit(127);
-    }
-    ::setpgid(pid, pid);
-    return pid;
-}
-
 } // namespace
 
 TEST(Pipeline, CoarseRm1BuildsRerunsRebuildsAndSurvivesAKill) {

@@ -10,10 +10,14 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
+#include <csignal>
 #include <fstream>
+#include <iostream>
 #include <regex>
 #include <sstream>
+#include <thread>
 
 namespace fs = std::filesystem;
 using namespace cartwheel;
@@ -163,4 +167,86 @@ TEST(PipelineSolve, CoarseRm1DitherRunsPlanMeshesOperatorsAndSolveToTheEnd) {
     EXPECT_THAT(other_step.out, HasSubstr("time step"));
     // The finished run's restart is untouched by all of it.
     EXPECT_EQ(fs::file_size(restart), restart_size);
+}
+
+// `make solve` stopped mid-run and run again goes on from the last restart to the forces of
+// the uninterrupted run, bitwise (same threads): once stopped by SIGTERM (the solver ends the
+// step under way and writes its restart and tables), once killed outright (SIGKILL, a crash:
+// the last `restart_every` restart is all there is). AGARD CT5 with the airfoil pitching
+// through the fixed mesh, one cycle of 72 premeshed steps, a restart every 8 steps.
+TEST(PipelineSolve, AgardCt5SolveStoppedOrKilledResumesToTheUninterruptedForces) {
+    const fs::path dir = copy_case("agard-ct5", "pipeline_solve_resume");
+    std::string text = slurp(dir / "case.toml");
+    const std::string cycles =
+        std::regex_replace(text, std::regex("\noscillations = 3 "), "\noscillations = 1 ");
+    ASSERT_NE(cycles, text) << "no 'oscillations = 3' in cases/agard-ct5/case.toml";
+    ASSERT_EQ(text.substr(text.rfind('[')).rfind("[output]", 0), 0u)
+        << "[output] is not the case file's last table";
+    std::ofstream(dir / "case.toml") << cycles << "restart_every = 8\n";
+    const fs::path solve = dir / "out/solve";
+
+    // The uninterrupted run, and its tables.
+    const Shell whole = sh(make_in(dir, "-j2"));
+    ASSERT_EQ(whole.status, 0) << whole.out;
+    const std::string forces = slurp(solve / "forces.csv");
+    const std::string history = slurp(solve / "history.csv");
+    const Csv steps = read_csv(solve / "steps.csv");
+    ASSERT_EQ(read_csv(solve / "forces.csv").rows.size(), 72u);
+
+    // rows_of(file): the data rows a table holds (0 if it is not there yet).
+    auto rows_of = [](const fs::path& p) {
+        std::ifstream in(p);
+        std::size_t n = 0;
+        for (std::string line; std::getline(in, line);) ++n;
+        return n > 0 ? n - 1 : 0;
+    };
+    // stop_after(signal, rows): starts `make solve`, waits until steps.csv (flushed with every
+    // restart) holds at least `rows` steps, sends `signal` to make and its children, and waits
+    // for all of them to end. Fails if the run ended first.
+    auto stop_after = [&](int signal, std::size_t rows) {
+        const pid_t group = start_group(make_in(dir, "solve"));
+        const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(300);
+        while (rows_of(solve / "steps.csv") < rows && std::chrono::steady_clock::now() < deadline)
+            std::this_thread::sleep_for(std::chrono::milliseconds(20));
+        EXPECT_EQ(::kill(-group, signal), 0);
+        EXPECT_TRUE(wait_until_group_gone(group, 120));
+        EXPECT_FALSE(fs::exists(dir / "out/solve.txt")) << "the solve ended before the signal";
+    };
+
+    // 1. SIGTERM after the first restart: the step under way ends and its restart is written.
+    fs::remove_all(solve);
+    fs::remove(dir / "out/solve.txt");
+    stop_after(SIGTERM, 8);
+    ASSERT_TRUE(fs::exists(solve / "restart.cwr"));
+    const std::size_t stopped_at = rows_of(solve / "forces.csv");
+    EXPECT_GE(stopped_at, 8u);
+    EXPECT_LT(stopped_at, 72u);
+    EXPECT_THAT(slurp(dir / "out/logs/solve.log"), HasSubstr("stop requested after step"));
+
+    // 2. Resumed, then killed outright once it has written a later restart.
+    const std::size_t next_restart = (stopped_at / 8 + 2) * 8;
+    ASSERT_LT(next_restart, 72u);
+    stop_after(SIGKILL, next_restart);
+    const std::size_t killed_with = rows_of(solve / "forces.csv");
+    EXPECT_GE(killed_with, next_restart); // the tables on disk, as flushed with that restart
+
+    // 3. The rerun resumes from that restart and finishes the cycle.
+    const Shell rest = sh(make_in(dir, "solve"));
+    ASSERT_EQ(rest.status, 0) << rest.out;
+    EXPECT_THAT(rest.out, HasSubstr("solve: resuming from"));
+    EXPECT_EQ(slurp(solve / "forces.csv"), forces);
+    EXPECT_EQ(slurp(solve / "history.csv"), history);
+    // steps.csv: the same but for the wall-time columns.
+    const Csv resumed = read_csv(solve / "steps.csv");
+    ASSERT_EQ(resumed.header, steps.header);
+    ASSERT_EQ(resumed.rows.size(), steps.rows.size());
+    for (std::size_t r = 0; r < steps.rows.size(); ++r) {
+        for (std::size_t k = 0; k < steps.header.size(); ++k) {
+            if (steps.header[k] == "wall_s" || steps.header[k] == "remap_s") continue;
+            EXPECT_EQ(resumed.rows[r][k], steps.rows[r][k])
+                << "step " << r + 1 << ", " << steps.header[k];
+        }
+    }
+    std::cout << "AGARD CT5 relative, 72 steps: stopped by SIGTERM after step " << stopped_at
+              << ", killed after step " << killed_with << ", resumed to the same forces.csv\n";
 }
