@@ -70,10 +70,11 @@ add_test(NAME agard_ct5_quasi_steady
 set_tests_properties(agard_ct5_quasi_steady PROPERTIES LABELS "validation" TIMEOUT 3600
                      ENVIRONMENT CARTWHEEL_BUILD_DIR=${PROJECT_BINARY_DIR})
 
-# RM-1 rolling with fixed canards (the paper's Fig. 9) on the coarse dither mesh: the shift
-# between dynamic and sequential-static C_N at 2 and 1 deg a step (about 20 min on 2 cores).
+# RM-1 rolling with fixed canards (the paper's Fig. 9) on the coarse dither mesh: the shifts
+# between dynamic and sequential-static C_N and C_Y (total, canards, tails) at 2, 1 and 0.58 deg
+# a step (about 15 min on 2 cores).
 add_test(NAME rm1_roll_lag
-         COMMAND ${PROJECT_SOURCE_DIR}/tests/validation/rm1_roll_lag.sh --check 2 1)
+         COMMAND ${PROJECT_SOURCE_DIR}/tests/validation/rm1_roll_lag.sh --check 2 1 0.58)
 set_tests_properties(rm1_roll_lag PROPERTIES LABELS "slow;validation" TIMEOUT 7200
                      ENVIRONMENT CARTWHEEL_BUILD_DIR=${PROJECT_BINARY_DIR})
 

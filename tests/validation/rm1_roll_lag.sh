@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # RM-1 rolling at 8.75 Hz with the canards fixed at 15 deg (M 1.6, alpha 3: the method paper's
-# Fig. 9), on the coarse mesh of cases/rm1-dither-coarse (body cells 1/4 D, canards 1/16 D):
-# the dynamic C_N and C_Y against sequential-static ones, the lag and the peak ratio.
+# Fig. 9): the dynamic C_N and C_Y against sequential-static ones, their shift in roll angle and
+# the peak ratio, for the total and for the body, the canards and the tails.
 #   - Sequential static: the same case rolled 1000 times slower (0.00875 Hz), 5 deg a step over
 #     a revolution (both canards deflect the same way, so rolled by 180 deg their control
 #     reverses: the loads repeat every 360 deg), each step converged 4 orders:
@@ -10,13 +10,23 @@
 #   - Dynamic: 8.75 Hz at DEG degrees of roll a step (default 2; the paper: 2, 1 and 0.58), one
 #     revolution from the freestream; the second half (the flow travels some 36 body lengths a
 #     revolution, so the start is long gone) is compared.
-# Lag: the shift d (deg of roll, by 0.1 deg) that minimises sum (C(phi) - C_static(phi - d))^2
-# over the compared half, C_static interpolated periodically; peak ratio: the dynamic
-# coefficient's range over the static one's, over the same roll angles. Writes BUILD/validation/rm1_roll_lag.csv.
-# With --check (the slow ctest) fails unless, at the last DEG, the C_N shift is 3 to 10 deg in
-# size and the C_N range within 10% of the static one (the paper: about 6 deg, peaks close).
-#   [CARTWHEEL_BUILD_DIR=DIR] tests/validation/rm1_roll_lag.sh [--check] [DEG ...]
-# About 4 min for the statics and 5 to 10 min a dynamic run at 2 deg on 2 cores.
+# scripts/roll-lag.py measures, per group of components: the lag d (deg of roll) that minimises
+# sum (C(phi) - C_static(phi - d))^2 over the compared half (positive: the dynamic loads come
+# later), and the peak ratio (the dynamic range over the static one at the same roll angles).
+# Writes BUILD/validation/rm1_roll_lag[_MESH].csv and .png.
+# MESH (environment, default coarse): coarse, the mesh of cases/rm1-dither-coarse (52k cells,
+# body cells 1/4 D, canards 1/16 D); 0.3m, cases/rm1-roll with every max_level one lower and its
+# vortex box's cells doubled (0.3M cells); 1m, cases/rm1-roll as it is (1.0M cells).
+# With --check (the slow ctest) fails unless, at the last DEG:
+#   - the tails' C_N lags the static one by 5 to 11 deg: the roll while the canards' wake
+#     travels the 15.75 D from their trailing edge (x = 3.5 D) to the tails' mid-chord
+#     (x = 19.25 D), at omega D / V = 0.0087: 7.9 deg;
+#   - the canards' C_N and C_Y do not lag (within 1 deg);
+#   - the total C_N shift is 3 to 10 deg in size and its range within 10% of the static one
+#     (the paper: about 6 deg, peaks close to static).
+#   [CARTWHEEL_BUILD_DIR=DIR] [MESH=coarse|0.3m|1m] tests/validation/rm1_roll_lag.sh [--check] [DEG ...]
+# Coarse: about 4 min for the statics and 5 to 20 min a dynamic run (2 to 0.58 deg) on 2 cores;
+# 0.3m about 6 times that.
 set -euo pipefail
 top=$(cd "$(dirname "$0")/../.." && pwd)
 build=${CARTWHEEL_BUILD_DIR:-$top/build}
@@ -25,26 +35,43 @@ if [ "${1:-}" = "--check" ]; then check=1; shift; fi
 degs=("$@")
 [ ${#degs[@]} -gt 0 ] || degs=(2)
 . "$top/tests/validation/rm1_cases.sh"
-validation_work rm1_roll_lag
+mesh_size=${MESH:-coarse}
+if [ "$mesh_size" = coarse ]; then validation_work rm1_roll_lag; else validation_work "rm1_roll_lag_$mesh_size"; fi
 
-# The coarse rolling case: rm1-roll with rm1-dither-coarse's geometry and refinement.
-sed -e 's/^max_level = 10 .*/max_level = 7/' -e 's/^max_level = 12.*/max_level = 9/' \
-    -e 's/^shape = "missile" .*/shape = "missile"\nbody = { azimuthal_segments = 48, axial_spacing = 0.5 }/' \
-    -e 's/^cell_size = 0.5$/cell_size = 2.0/' -e 's/^cell_size = 0.125$/cell_size = 1.0/' \
-    -e '/^vtk_every/d' -e '/^restart_every/d' \
-    "$top/cases/rm1-roll/case.toml" | write_if_changed "$work/base.toml"
-grep -q "^max_level = 7" "$work/base.toml" && grep -q "azimuthal_segments = 48" "$work/base.toml" &&
-  grep -q "^fixed_deg = 15.0" "$work/base.toml" || { echo "case edits failed: $work/base.toml" >&2; exit 1; }
+case $mesh_size in
+  coarse) # rm1-roll with rm1-dither-coarse's geometry and refinement.
+    sed -e 's/^max_level = 10 .*/max_level = 7/' -e 's/^max_level = 12.*/max_level = 9/' \
+        -e 's/^shape = "missile" .*/shape = "missile"\nbody = { azimuthal_segments = 48, axial_spacing = 0.5 }/' \
+        -e 's/^cell_size = 0.5$/cell_size = 2.0/' -e 's/^cell_size = 0.125$/cell_size = 1.0/' \
+        -e '/^vtk_every/d' -e '/^restart_every/d' \
+        "$top/cases/rm1-roll/case.toml" | write_if_changed "$work/base.toml"
+    grep -q "^max_level = 7" "$work/base.toml" && grep -q "azimuthal_segments = 48" "$work/base.toml" ||
+      { echo "case edits failed: $work/base.toml" >&2; exit 1; } ;;
+  0.3m) # as benchmarks/unsteady_rm1.sh's 0.3m
+    sed -e 's/^max_level = 10 /max_level = 9  /' -e 's/^max_level = 12 /max_level = 11 /' \
+        -e 's/^cell_size = 0.125/cell_size = 0.25/' -e '/^vtk_every/d' -e '/^restart_every/d' \
+        "$top/cases/rm1-roll/case.toml" | write_if_changed "$work/base.toml"
+    grep -q "^max_level = 9 " "$work/base.toml" && grep -q "^cell_size = 0.25" "$work/base.toml" ||
+      { echo "case edits failed: $work/base.toml" >&2; exit 1; } ;;
+  1m)
+    sed -e '/^vtk_every/d' -e '/^restart_every/d' "$top/cases/rm1-roll/case.toml" |
+      write_if_changed "$work/base.toml" ;;
+  *) echo "MESH=$mesh_size: coarse, 0.3m or 1m" >&2; exit 2 ;;
+esac
+grep -q "^fixed_deg = 15.0" "$work/base.toml" || { echo "no fixed_deg = 15.0 in $work/base.toml" >&2; exit 1; }
 mesh=$work/mesh.cwm
 if [ ! -f "$mesh" ] || [ "$work/base.toml" -nt "$mesh" ] || [ "$build/bin/mesher" -nt "$mesh" ]; then
   "$build/bin/mesher" -q "$work/base.toml" -o "$mesh"
 fi
 
-# run NAME FREQUENCY_HZ STEPS_PER_REVOLUTION STEPS INNER_CYCLES DROP: the rolling solve.
+# run NAME FREQUENCY_HZ STEPS_PER_REVOLUTION STEPS INNER_CYCLES DROP [deep]: the rolling solve;
+# with "deep" each step runs to the drop (no settled-loads window, no predictor), else with the
+# case's window and predictor.
 run() {
-  local dir=$work/$1
+  local dir=$work/$1 deep=()
+  [ "${7:-}" = deep ] && deep=(-e '/^inner_loads_\|^predictor/d')
   mkdir -p "$dir"
-  sed -e "s/^frequency_hz = .*/frequency_hz = $2/" \
+  sed "${deep[@]}" -e "s/^frequency_hz = .*/frequency_hz = $2/" \
       -e "s/^steps_per_revolution = .*/steps_per_revolution = $3/" \
       -e "s/^revolutions = .*/steps = $4/" \
       -e "s/^inner_cycles = .*/inner_cycles = $5\ninner_residual_drop = $6/" \
@@ -65,43 +92,26 @@ run() {
     "$dir/out/steps.csv"
 }
 
-run static 0.00875 72 72 300 4
+run static 0.00875 72 72 300 4 deep
 for deg in "${degs[@]}"; do
   n=$(awk -v d="$deg" 'BEGIN { printf "%d", 360 / d + 0.5 }')
   run "dynamic_$deg" 8.75 "$n" "$n" 50 3
 done
 
-echo "deg_per_step,coefficient,lag_deg,peak_ratio,static_range,dynamic_range" >"$csv"
-for deg in "${degs[@]}"; do
-  for coefficient in CN CY; do
-    awk -F, -v want="$coefficient" -v deg="$deg" '
-      FNR == 1 { for (i = 1; i <= NF; ++i) col[$i] = i; next }
-      FILENAME ~ /static/ { s_c[int($col["phi_deg"] / 5 + 0.5) % 72] = $col[want]; ns++; next }
-      $col["phi_deg"] > 180 { d_phi[nd] = $col["phi_deg"]; d_c[nd++] = $col[want] }
-      function static_at(p,   x, k, w) { # periodic (360 deg), linear between the 5-deg samples
-        x = (p % 360 + 360) % 360 / 5
-        k = int(x); w = x - k
-        return (1 - w) * s_c[k % 72] + w * s_c[(k + 1) % 72]
-      }
-      END {
-        if (nd == 0 || ns != 72) { print "rm1_roll_lag: no rows to compare" > "/dev/stderr"; exit 1 }
-        best = 1e300
-        for (d = -30; d <= 30.0001; d += 0.1) {
-          e = 0
-          for (k = 0; k < nd; ++k) { r = d_c[k] - static_at(d_phi[k] - d); e += r * r }
-          if (e < best) { best = e; lag = d }
-        }
-        smin = 1e300; smax = -1e300; for (k = 0; k < nd; ++k) { v = static_at(d_phi[k]); if (v < smin) smin = v; if (v > smax) smax = v }
-        dmin = 1e300; dmax = -1e300; for (k = 0; k < nd; ++k) { if (d_c[k] < dmin) dmin = d_c[k]; if (d_c[k] > dmax) dmax = d_c[k] }
-        printf "%s,%s,%.1f,%.4f,%.5f,%.5f\n", deg, want, lag, (dmax - dmin) / (smax - smin), smax - smin, dmax - dmin
-      }' "$work/static/out/forces.csv" "$work/dynamic_$deg/out/forces.csv" >>"$csv"
-  done
-done
-column -s, -t "$csv"
-echo "table: $csv"
+runs=()
+for deg in "${degs[@]}"; do runs+=("${deg}deg=$work/dynamic_$deg/out/forces.csv"); done
+"$top/scripts/roll-lag.py" --static "$work/static/out/forces.csv" --from 180 --csv "$csv" \
+  --png "${csv%.csv}.png" --title "RM-1 rolling at 8.75 Hz, canards at 15 deg ($mesh_size mesh)" \
+  "${runs[@]}"
+echo "table: $csv; plot: ${csv%.csv}.png"
 if [ $check = 1 ]; then
-  awk -F, -v deg="${degs[-1]}" '$1 == deg && $2 == "CN" {
-    d = $3 < 0 ? -$3 : $3
-    if (d < 3 || d > 10 || $4 < 0.9 || $4 > 1.1) { print "FAIL: C_N shift " $3 " deg, range ratio " $4; bad = 1 }
-    found = 1 } END { exit !found || bad }' "$csv"
+  awk -F, -v run="${degs[-1]}deg" '
+    NR == 1 { for (i = 1; i <= NF; ++i) col[$i] = i; next }
+    $col["run"] != run { next }
+    { key = $col["group"] " " $col["coefficient"]; lag = $col["lag_deg"]; ratio = $col["peak_ratio"] }
+    key == "tails CN" { found++; if (lag < 5 || lag > 11) { print "FAIL: tails C_N lag " lag " deg (5 to 11)"; bad = 1 } }
+    key ~ /^canards/ { found++; if (lag < -1 || lag > 1) { print "FAIL: " key " lag " lag " deg (within 1)"; bad = 1 } }
+    key == "total CN" { found++; d = lag < 0 ? -lag : lag
+      if (d < 3 || d > 10 || ratio < 0.9 || ratio > 1.1) { print "FAIL: total C_N shift " lag " deg, range ratio " ratio; bad = 1 } }
+    END { if (found != 4) print "FAIL: " found " of the 4 checked rows for " run; exit found != 4 || bad }' "$csv"
 fi
