@@ -32,6 +32,7 @@ cartwheel_stage(NAME solver
     output/vtk_series.cpp
     output/vtk_solution.cpp
     session/flow_session.cpp
+    session/pseudo_time_iteration.cpp
     settings.cpp
     steady/steady_solver.cpp
     unsteady/case_motion.cpp

@@ -4,7 +4,6 @@
 #include "common/log/progress.hpp"
 #include "solver/adaptation/refine_sensor.hpp"
 #include "solver/loads/loads.hpp"
-#include "solver/loads/loads_window.hpp"
 #include "solver/mesh/flow_levels.hpp"
 #include "solver/mesh/small_cell_merging.hpp"
 #include "solver/multigrid/multigrid.hpp"
@@ -13,6 +12,7 @@
 #include "solver/output/vtk_series.hpp"
 #include "solver/output/vtk_solution.hpp"
 #include "solver/session/flow_session.hpp"
+#include "solver/session/pseudo_time_iteration.hpp"
 #include "solver/settings.hpp"
 
 #include "common/log/log.hpp"
@@ -25,7 +25,6 @@
 #include <array>
 #include <chrono>
 #include <cmath>
-#include <limits>
 #include <memory>
 
 namespace cartwheel {
@@ -33,14 +32,38 @@ namespace cartwheel {
 namespace {
 
 std::vector<std::string> history_columns(int dim, const std::vector<std::string>& coefficients) {
-    std::vector<std::string> c{"cycle", "wall_s", "res_rho"};
-    const char* axes[] = {"x", "y", "z"};
-    for (int d = 0; d < dim; ++d) c.push_back(fmt::format("res_rho_u{}", axes[d]));
-    c.push_back("res_rho_E");
+    std::vector<std::string> c{"cycle", "wall_s"};
+    for (const auto& name : residual_column_names(dim)) c.push_back(name);
     for (const auto& name : coefficients) c.push_back(name);
     c.push_back("positivity_guards");
     c.push_back("reconstruction_fallbacks");
     return c;
+}
+
+/// The steady iteration's stopping rules of the case's [time] table.
+PseudoTimeCriteria steady_criteria(const Case& c) {
+    PseudoTimeCriteria criteria;
+    criteria.residual_drop = c.time.residual_drop;
+    criteria.divergence_orders = c.time.divergence_orders;
+    criteria.loads_window = static_cast<std::size_t>(c.time.loads_window);
+    criteria.loads_tolerance = c.time.loads_tolerance;
+    return criteria;
+}
+
+/// What failed in a cycle of density residual norm `norms[0]` (the run's first cycle's:
+/// `reference`), for the message naming the cell.
+template <int Dim> std::string failure_description(const CycleFailure& failure,
+                                                   const Conserved<Dim>& norms, double reference,
+                                                   const std::vector<Conserved<Dim>>& residual,
+                                                   const FlowLevel<Dim>& fine) {
+    if (failure.non_finite_cell >= 0) return "non-finite solution";
+    const double worst = std::abs(residual[failure.cell][0]) / fine.volume[failure.cell];
+    // Every value finite but the norm's sum of squares overflowed: the cell named is the one
+    // of the largest density residual.
+    if (!failure.grew) return fmt::format("residual overflow (|R/V| = {:.3g})", worst);
+    return fmt::format("residual {:.3g}, {:.1f} orders above the first cycle's (largest |R/V| "
+                       "{:.3g})",
+                       norms[0], std::log10(norms[0] / reference), worst);
 }
 
 std::vector<std::string> forces_columns(int dim, const std::vector<std::string>& coefficients,
@@ -93,7 +116,7 @@ template <int Dim> SteadyReport solve_steady_on(const Case& c, const CartesianMe
             : 0.0;
 
     std::int64_t cycle = 0;
-    double reference_residual = 0.0;
+    double reference_residual = 0.0; // of the run's first cycle (a resumed run's: its first run's)
     if (options.restart_from) {
         RestartData<Dim> restart = read_restart<Dim>(*options.restart_from, c.info.name,
                                                      options.mesh_id, levels[0].cell_count());
@@ -114,6 +137,7 @@ template <int Dim> SteadyReport solve_steady_on(const Case& c, const CartesianMe
 
     SolutionSnapshots<Dim> snapshots(c.output, options.output_folder, mesh, levels[0], gas,
                                      boundary.freestream, options.restart_from ? cycle : 0);
+    PseudoTimeIteration<Dim> iteration(mg, levels[0], steady_criteria(c), reference_residual);
 
     auto save_restart = [&](const std::vector<Conserved<Dim>>& state, std::int64_t at_cycle) {
         if (!writing) return;
@@ -121,7 +145,7 @@ template <int Dim> SteadyReport solve_steady_on(const Case& c, const CartesianMe
         data.case_name = c.info.name;
         data.mesh_id = options.mesh_id;
         data.cycle = at_cycle;
-        data.reference_residual = reference_residual;
+        data.reference_residual = iteration.reference_residual();
         data.state = state;
         data.forces_csv = forces.text();
         data.history_csv = history.text();
@@ -131,8 +155,6 @@ template <int Dim> SteadyReport solve_steady_on(const Case& c, const CartesianMe
     auto loads_now = [&] { return session.loads(); };
 
     const int cap = options.max_cycles >= 0 ? options.max_cycles : c.time.cycles;
-    const double target = c.time.residual_drop;
-    LoadsWindow settling(static_cast<std::size_t>(c.time.loads_window), c.time.loads_tolerance);
     std::vector<Conserved<Dim>> last_good = mg.solution();
     Progress progress("steady cycles",
                       static_cast<std::uint64_t>(std::max(cap - cycle, std::int64_t{0})));
@@ -147,39 +169,20 @@ template <int Dim> SteadyReport solve_steady_on(const Case& c, const CartesianMe
         }
         if (c.output.restart_every > 0 && cycle > 0 && cycle % c.output.restart_every == 0)
             save_restart(mg.solution(), cycle);
-        mg.discretization(0).reset_positivity_fallbacks();
-        mg.cycle(0);
+        const Conserved<Dim> norms = iteration.cycle();
         ++cycle;
-        const Conserved<Dim> norms = residual_norms<Dim>(mg.residual(0), levels[0]);
-        // Diverged: a value or the norm is not finite, or the norm grew far above the first
-        // cycle's ([time] divergence_orders; RM-1 at M 3 without the positivity floor ran 115
-        // cycles at 1e12 to 1e50).
-        const bool grew = reference_residual > 0.0 &&
-                          norms[0] > reference_residual * std::pow(10.0, c.time.divergence_orders);
-        if (!norms.allFinite() || grew) {
-            const std::int64_t bad = first_non_finite<Dim>(mg.solution(), mg.residual(0));
+        if (const std::optional<CycleFailure>& failure = iteration.failure()) {
             save_restart(last_good, cycle - 1);
-            // Every value finite but the norm's sum of squares overflowed: name the cell of
-            // the largest density residual instead.
-            const std::size_t cell = bad >= 0 ? static_cast<std::size_t>(bad)
-                                              : worst_residual_cell<Dim>(mg.residual(0), levels[0]);
-            const double worst = std::abs(mg.residual(0)[cell][0]) / levels[0].volume[cell];
-            const std::string what =
-                bad >= 0 ? std::string("non-finite solution")
-                : grew   ? fmt::format("residual {:.3g}, {:.1f} orders above the first cycle's "
-                                         "(largest |R/V| {:.3g})",
-                                       norms[0], std::log10(norms[0] / reference_residual), worst)
-                         : fmt::format("residual overflow (|R/V| = {:.3g})", worst);
-            const Vec<Dim>& x = levels[0].centroid[cell];
             throw NumericalFailure(
-                fmt::format("cycle {}: {} in cell {} at ({:.6g}){}", cycle, what, cell,
-                            fmt::join(std::vector<double>(x.data(), x.data() + Dim), ", "),
+                fmt::format("cycle {}: {} in {}{}", cycle,
+                            failure_description(*failure, norms, iteration.reference_residual(),
+                                                mg.residual(0), levels[0]),
+                            cell_location(levels[0], failure->cell),
                             writing ? fmt::format("; the state after cycle {} is in {}", cycle - 1,
                                                   restart_path.string())
                                     : std::string()));
         }
         last_good = mg.solution();
-        if (reference_residual == 0.0) reference_residual = norms[0];
         report.density_residual.push_back(norms[0]);
         const auto [total, per_component] = loads_now();
         const std::vector<double> coefficients = load_coefficients(Dim, total, reference);
@@ -209,8 +212,7 @@ template <int Dim> SteadyReport solve_steady_on(const Case& c, const CartesianMe
         progress.advance();
 
         // A residual that is exactly zero (no flux imbalance anywhere) has converged.
-        const double orders = norms[0] > 0.0 ? std::log10(reference_residual / norms[0])
-                                             : std::numeric_limits<double>::infinity();
+        const double orders = iteration.orders();
         if (cycle % 25 == 0 || cycle == 1)
             spdlog::info("cycle {:5d}  res_rho {:.3e} ({:.2f} orders)  {} {:.5f}  {} {:.5f}", cycle,
                          norms[0], orders, report.coefficient_names[0], coefficients[0],
@@ -235,11 +237,11 @@ template <int Dim> SteadyReport solve_steady_on(const Case& c, const CartesianMe
             forces.flush();
         }
         report.orders = orders;
-        if (orders >= target) {
+        if (iteration.residual_converged()) {
             report.converged = true;
             break;
         }
-        if (settling.add_and_check(coefficients)) {
+        if (iteration.loads_settled(coefficients)) {
             report.loads_settled = true;
             spdlog::info("loads settled: every coefficient within {:g} over the last {} cycles "
                          "(residual down {:.2f} orders)",
@@ -253,12 +255,11 @@ template <int Dim> SteadyReport solve_steady_on(const Case& c, const CartesianMe
 
     // Loads of the final state (the residual evaluation also refreshes the wall fluxes).
     mg.evaluate_residual(0);
-    if (report.density_residual.empty() && reference_residual > 0.0) {
+    if (report.density_residual.empty() && iteration.reference_residual() > 0.0) {
         // No cycle ran (a restart at or beyond the cycle cap): the orders of the state as it is.
         const double norm = residual_norms<Dim>(mg.residual(0), levels[0])[0];
-        report.orders = norm > 0.0 ? std::log10(reference_residual / norm)
-                                   : std::numeric_limits<double>::infinity();
-        report.converged = report.orders >= target;
+        report.orders = orders_dropped(iteration.reference_residual(), norm);
+        report.converged = report.orders >= c.time.residual_drop;
     }
     const auto [total, per_component] = loads_now();
     report.coefficients = load_coefficients(Dim, total, reference);
