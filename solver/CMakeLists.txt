@@ -36,6 +36,9 @@ cartwheel_stage(NAME solver
     settings.cpp
     steady/steady_solver.cpp
     unsteady/case_motion.cpp
+    unsteady/dual_time_tables.cpp
+    unsteady/mesh_stream.cpp
+    unsteady/periodicity.cpp
     unsteady/premeshed_plan.cpp
     unsteady/remapped_states.cpp
     unsteady/unsteady_solver.cpp

@@ -3,29 +3,23 @@
 #include "common/cli/program.hpp"
 #include "common/log/log.hpp"
 #include "common/log/progress.hpp"
-#include "common/mesh/mesh_difference.hpp"
-#include "remap/operator/remap_operator.hpp"
 #include "solver/loads/loads.hpp"
-#include "solver/loads/loads_window.hpp"
 #include "solver/motion/face_motion.hpp"
-#include "solver/output/csv_table.hpp"
 #include "solver/output/restart.hpp"
-#include "solver/output/vtk_series.hpp"
-#include "solver/session/flow_session.hpp"
+#include "solver/session/pseudo_time_iteration.hpp"
 #include "solver/unsteady/bdf.hpp"
-#include "solver/unsteady/case_motion.hpp"
+#include "solver/unsteady/dual_time_tables.hpp"
+#include "solver/unsteady/mesh_stream.hpp"
+#include "solver/unsteady/periodicity.hpp"
 #include "solver/unsteady/remapped_states.hpp"
 
 #include <fmt/format.h>
-#include <fmt/ranges.h>
 #include <spdlog/spdlog.h>
 
 #include <chrono>
 #include <cmath>
-#include <future>
-#include <limits>
 #include <memory>
-#include <sstream>
+#include <optional>
 
 namespace cartwheel {
 
@@ -40,65 +34,12 @@ double seconds_since(Clock::time_point from) {
     return std::chrono::duration<double>(Clock::now() - from).count();
 }
 
-std::vector<std::string> forces_columns(int dim, const std::vector<std::string>& coefficients,
-                                        const std::vector<Component>& components, bool rolling) {
-    std::vector<std::string> c =
-        dim == 3 ? std::vector<std::string>{"step", "time", "time_nd", "phi_deg", "delta_deg"}
-                 : std::vector<std::string>{"step", "time", "time_nd", "alpha_deg"};
-    for (const auto& name : coefficients) c.push_back(name);
-    for (const auto& component : components)
-        for (const auto& name : coefficients) c.push_back(name + "_" + component.name);
-    if (rolling)
-        for (const auto& name : coefficients) c.push_back("rolling_" + name);
-    return c;
-}
-
-std::vector<std::string> history_columns(int dim) {
-    std::vector<std::string> c{"step", "cycle", "res_rho"};
-    const char* axes[] = {"x", "y", "z"};
-    for (int d = 0; d < dim; ++d) c.push_back(fmt::format("res_rho_u{}", axes[d]));
-    c.push_back("res_rho_E");
-    return c;
-}
-
-const std::vector<std::string> steps_columns{
-    "step",          "time_nd",       "inner_cycles",      "orders",
-    "wall_s",        "remap_s",       "positivity_guards", "remap_defect",
-    "remap_rho_max", "remap_rho_min", "remap_mixed",       "loads_settled"};
-
 ForceMoment turned(const Eigen::Matrix3d& frame, const ForceMoment& l) {
     ForceMoment out;
     out.force = frame * l.force;
     out.moment = frame * l.moment;
     return out;
 }
-
-/// A state of an earlier time level with its time and the rotation of its body axes.
-template <int Dim> struct TimeLevel {
-    std::vector<Conserved<Dim>> q;
-    double time = 0.0;
-    Rotation<Dim> body_to_inertial = Rotation<Dim>::Identity();
-    bool present() const { return !q.empty(); }
-};
-
-/// One mesh of the run and what is built on it.
-template <int Dim> struct Stage {
-    std::string stem; ///< its plan stem ("" for a single-mesh run)
-    std::uint64_t id = 0;
-    std::unique_ptr<CartesianMesh<Dim>> owned; ///< premeshed: the mesh, read from its file
-    const CartesianMesh<Dim>* mesh = nullptr;
-    std::unique_ptr<FlowSession<Dim>> session;
-    std::unique_ptr<CaseMotion<Dim>> motion;
-    std::unique_ptr<SolutionSnapshots<Dim>> snapshots;
-};
-
-/// A mesh read ahead and the operator onto it.
-template <int Dim> struct ReadAhead {
-    std::int64_t step = -1; ///< the first step that uses the mesh
-    std::string stem;
-    StepMesh<Dim> mesh;
-    RemapOperator op;
-};
 
 /// The drawing placement of a domain turned by `r` about `pivot` (3D embedding of 2D).
 template <int Dim> PointPlacement placement_of(const Rotation<Dim>& r, const Vec<Dim>& pivot) {
@@ -110,572 +51,561 @@ template <int Dim> PointPlacement placement_of(const Rotation<Dim>& r, const Vec
     return p;
 }
 
-/// The motion's period in whole steps of `dt_s` seconds, or 0 (no period, or not a whole number
-/// of steps).
-std::int64_t period_steps_of(const Case& c) {
-    const MotionSettings& m = c.motion;
-    double period_s = 0.0;
-    if (m.roll && m.roll->frequency_hz() != 0.0) {
-        const double revolutions =
-            m.canards ? m.canards->motion.profile().period_deg() / 360.0 : 1.0;
-        period_s = m.roll->period_s() * revolutions;
-    } else if (m.pitching) {
-        period_s = m.pitching->motion.period_s();
-    }
-    if (!(period_s > 0.0) || !c.time.dt_s) return 0;
-    const double steps = period_s / *c.time.dt_s;
-    const double whole = std::round(steps);
-    return whole >= 1.0 && std::abs(steps - whole) <= 1e-6 * whole
-               ? static_cast<std::int64_t>(whole)
-               : 0;
+/// The inner iteration's stopping rules of the case's [time] table.
+PseudoTimeCriteria inner_criteria(const Case& c) {
+    PseudoTimeCriteria criteria;
+    criteria.residual_drop = c.time.inner_residual_drop;
+    criteria.residual_floor = round_off_residual;
+    criteria.loads_window = static_cast<std::size_t>(c.time.inner_loads_window);
+    criteria.loads_tolerance = c.time.inner_loads_tolerance;
+    return criteria;
 }
 
-/// The total coefficients of each row of a forces table's text (the columns after the first
-/// `leading`, `count` of them).
-std::vector<std::vector<double>> coefficient_rows(const std::string& text, std::size_t leading,
-                                                  std::size_t count) {
-    std::vector<std::vector<double>> rows;
-    std::istringstream in(text);
-    std::string line;
-    std::getline(in, line); // the header
-    while (std::getline(in, line)) {
-        std::vector<double> values;
-        std::istringstream fields(line);
-        std::string field;
-        for (std::size_t k = 0; std::getline(fields, field, ',') && k < leading + count; ++k)
-            if (k >= leading) values.push_back(std::stod(field));
-        if (values.size() == count) rows.push_back(std::move(values));
-    }
-    return rows;
+/// What the remap of Q^n onto the mesh of step `step` did (`record`).
+template <int Dim> RemapReport remap_report_of(std::int64_t step, const RemapRecord<Dim>& record) {
+    RemapReport r;
+    r.step = step;
+    r.relative_defect = record.relative_defect;
+    r.largest_density_ratio = record.largest_density_ratio;
+    r.smallest_density_ratio = record.smallest_density_ratio;
+    r.non_physical = record.non_physical;
+    r.redistributed = record.redistributed;
+    return r;
 }
 
-/// Updates `p` with the loads history `rows` (one per step, the first the run's step 1).
-void check_periodicity(PeriodicReport& p, const std::vector<std::vector<double>>& rows,
-                       double tolerance) {
-    const auto period = static_cast<std::size_t>(p.period_steps);
-    if (period == 0 || rows.size() < period) return;
-    const std::size_t n = rows.size();
-    p.averages.assign(rows.back().size(), 0.0);
-    for (std::size_t k = n - period; k < n; ++k)
-        for (std::size_t e = 0; e < rows[k].size(); ++e)
-            p.averages[e] += rows[k][e] / static_cast<double>(period);
-    if (n < 2 * period) return;
-    double change = 0.0;
-    for (std::size_t k = n - period; k < n; ++k)
-        for (std::size_t e = 0; e < rows[k].size(); ++e)
-            change = std::max(change, std::abs(rows[k][e] - rows[k - period][e]));
-    p.largest_change = change;
-    if (!p.periodic && change <= tolerance) {
-        p.periodic = true;
-        p.periodic_at = static_cast<std::int64_t>(n);
-    }
+/// The remap of Q^n onto the mesh `stem` of step `step` in detail (debug level).
+template <int Dim>
+void log_remap(std::int64_t step, const std::string& stem, const RemapRecord<Dim>& record) {
+    spdlog::debug("step {}: remapped onto {}: density {:.4g} to {:.4g} of the source field's "
+                  "extremes ({} non-physical), {} neighbourhoods mixed (then {:.4g} to {:.4g}), "
+                  "totals changed by {:.2e} (relative)",
+                  step, stem, record.smallest_density_ratio, record.largest_density_ratio,
+                  record.non_physical, record.redistributed, record.mixed_smallest_density_ratio,
+                  record.mixed_largest_density_ratio, record.relative_defect);
 }
 
-/// averages.csv: the last period's mean total coefficients and whether the run was periodic.
-void write_averages(const std::filesystem::path& path, const PeriodicReport& p,
-                    std::int64_t last_step, const std::vector<std::string>& names) {
-    std::vector<std::string> columns{"first_step", "last_step",   "period_steps",
-                                     "periodic",   "periodic_at", "largest_change"};
-    columns.insert(columns.end(), names.begin(), names.end());
-    CsvTable table(path, columns);
-    std::vector<double> row{static_cast<double>(last_step - p.period_steps + 1),
-                            static_cast<double>(last_step),
-                            static_cast<double>(p.period_steps),
-                            p.periodic ? 1.0 : 0.0,
-                            static_cast<double>(p.periodic_at),
-                            p.largest_change};
-    row.insert(row.end(), p.averages.begin(), p.averages.end());
-    table.add_row(row);
-    table.flush();
-}
+/// A state of a time level with its time and the rotation of its body axes.
+template <int Dim> struct TimeLevel {
+    std::vector<Conserved<Dim>> q;
+    double time = 0.0;
+    Rotation<Dim> body_to_inertial = Rotation<Dim>::Identity();
+    bool present() const { return !q.empty(); }
+};
+
+/// A step onto a new mesh: what the remap did and the state the pseudo time starts from
+/// (interpolated_states: the conservative Q^n is far off in swept cells), momentum in the body
+/// axes of t_n.
+template <int Dim> struct MeshChange {
+    RemapReport report;
+    std::vector<Conserved<Dim>> start;
+};
+
+/// The inner iteration of a step: its report (but the wall time) and the smoother updates it
+/// refused.
+struct InnerIteration {
+    StepReport report;
+    std::size_t positivity_guards = 0;
+};
+
+/// One dual-time run (see unsteady_solver.hpp), on one mesh (`plan` null) or premeshed. The
+/// run's state between its steps: the time levels n and n-1, the step reached, the stage of
+/// the current mesh, the tables and the report.
+template <int Dim> class DualTimeRun {
+  public:
+    /// Checks the case and the plan against each other, reads the restart's header and builds
+    /// the stage of the first step. Throws InputError on a mismatch.
+    DualTimeRun(const Case& c, const CartesianMesh<Dim>* single_mesh, const PremeshedPlan* plan,
+                const UnsteadyOptions<Dim>& options);
+    /// Runs the steps and writes the final outputs; `final_state` as solve_unsteady's.
+    UnsteadyReport run(std::vector<Conserved<Dim>>* final_state);
+
+  private:
+    /// Throws InputError if the plan is another case's or was made for another time step.
+    void check_plan() const;
+
+    /// The state at the run's first step: from a steady restart, a dual-time one, or the
+    /// initial state (the freestream unless the options give one).
+    void start();
+    void start_from_steady_restart();
+    void resume_dual_time_restart();
+    void start_from_initial_state();
+    /// Writes the restart of the step reached and flushes the tables (nothing if not writing).
+    void save_restart();
+
+    /// The steps until the last, a stop request or periodicity; on a failure the restart of
+    /// the last finished step is written before the exception goes on.
+    void march();
+    /// One step n -> n+1; false if the run stops there (time.stop_when_periodic).
+    bool take_step(Progress& progress);
+    /// 0. A new mesh for step n+1: Q^n and Q^{n-1} carried onto it, its stage made current.
+    std::optional<MeshChange<Dim>> remap_onto_next_mesh(Clock::time_point step_start);
+    /// 1-3. The boundaries and faces at t_{n+1}, the BDF source, the pseudo-time start.
+    void prepare_step(const MotionState<Dim>& m1, std::vector<Conserved<Dim>>* remapped_start);
+    /// The freestream in the body axes of t_{n+1} and every level's face motion.
+    void set_motion(const MotionState<Dim>& m1);
+    /// The BDF source of the earlier levels `q_n`, `q_nm1` (body axes of t_{n+1}).
+    void set_bdf_source(const std::vector<Conserved<Dim>>& q_n,
+                        const std::vector<Conserved<Dim>>& q_nm1);
+    /// 3. The multigrid cycles in pseudo time at t_{n+1} = `t1`, to the drop, the round-off
+    /// floor, settled loads or the cap; history.csv gets each cycle.
+    InnerIteration iterate_in_pseudo_time(double t1, const MotionState<Dim>& m1);
+    /// 4. Q^{n+1} made level n, its loads, the rows of forces.csv and steps.csv, periodicity,
+    /// the snapshot and restart when due. Returns the step's total coefficients.
+    std::vector<double> record_step(InnerIteration& inner, double t1, const MotionState<Dim>& m1,
+                                    const RemapReport& remap, Clock::time_point step_start);
+    /// The load coefficients of the last residual evaluation, as forces.csv has them.
+    StepCoefficients step_coefficients(const MotionState<Dim>& m1) const;
+    /// The run's loads history with the last step's totals added; logs when it turns periodic.
+    void update_periodicity(const std::vector<double>& coefficients);
+    /// The VTK snapshot of Q^n at step n (the motion `m` places the domain, if drawn inertial).
+    void write_snapshot(const MotionState<Dim>& m, bool final);
+    void log_step(const StepReport& s, const std::vector<double>& coefficients,
+                  const std::optional<MeshChange<Dim>>& change) const;
+
+    /// The final state, restart and snapshot, and the run's summary in the log.
+    void finish(std::vector<Conserved<Dim>>* final_state);
+    void log_summary() const;
+
+    const Case& m_case;
+    const PremeshedPlan* m_plan;
+    const UnsteadyOptions<Dim>& m_options;
+    const Clock::time_point m_start = Clock::now();
+    const bool m_writing;
+    const std::filesystem::path m_restart_path;
+    // Solver units: lengths in geometry units, speeds in a_inf; t V_inf / L_ref = t M / L.
+    const double m_to_nd;
+    const double m_dt;
+    const std::int64_t m_total_steps;
+    const int m_bdf_order;
+    /// The time between snapshot indices (steps): seconds where the case has a time scale, else t*.
+    const double m_time_per_index;
+
+    UnsteadyReport m_report;
+    MeshStream<Dim> m_meshes;
+    TimeLevel<Dim> m_now, m_before;
+    std::int64_t m_step = 0;
+    bool m_resuming = false; ///< from a dual-time restart (a steady one starts at t = 0)
+    std::unique_ptr<Stage<Dim>> m_stage;
+    std::vector<Component> m_components;
+    bool m_rolling = false;
+    std::unique_ptr<DualTimeTables<Dim>> m_tables;
+    Primitive<Dim> m_freestream_inertial;
+    std::vector<std::vector<double>> m_load_rows; ///< total coefficients of every step
+};
 
 template <int Dim>
-UnsteadyReport run_dual_time(const Case& c, const CartesianMesh<Dim>* single_mesh,
-                             const PremeshedPlan* plan, const UnsteadyOptions<Dim>& options,
-                             std::vector<Conserved<Dim>>* final_state) {
-    const auto start = Clock::now();
+DualTimeRun<Dim>::DualTimeRun(const Case& c, const CartesianMesh<Dim>* single_mesh,
+                              const PremeshedPlan* plan, const UnsteadyOptions<Dim>& options)
+    : m_case(c), m_plan(plan), m_options(options), m_writing(!options.output_folder.empty()),
+      m_restart_path(options.output_folder / "restart.cwr"),
+      m_to_nd(c.freestream.mach / c.reference.length), m_dt(c.time.dt_nd / m_to_nd),
+      m_total_steps(options.max_steps >= 0 ? options.max_steps : c.time.steps),
+      m_bdf_order(c.time.scheme == TimeSettings::Scheme::bdf2 ? 2 : 1),
+      m_time_per_index(c.time_scale ? c.time.dt_nd * c.time_scale->reference_time_s()
+                                    : c.time.dt_nd),
+      m_meshes(c, plan, options, m_time_per_index) {
     if (c.time.mode != TimeSettings::Mode::unsteady)
         throw InputError(c.info.file.string() + ": time.mode is not \"unsteady\"");
-    const bool writing = !options.output_folder.empty();
-    if (writing) std::filesystem::create_directories(options.output_folder);
-    const std::filesystem::path restart_path = options.output_folder / "restart.cwr";
-
-    // Solver units: lengths in geometry units, speeds in a_inf; t V_inf / L_ref = t M / L.
-    const double to_nd = c.freestream.mach / c.reference.length;
-    const double dt = c.time.dt_nd / to_nd;
-    const std::int64_t total_steps = options.max_steps >= 0 ? options.max_steps : c.time.steps;
-    const int order = c.time.scheme == TimeSettings::Scheme::bdf2 ? 2 : 1;
-    const double drop = c.time.inner_residual_drop;
-    const double time_per_index =
-        c.time_scale ? c.time.dt_nd * c.time_scale->reference_time_s() : c.time.dt_nd;
-
-    if (plan) {
-        if (plan->case_name != c.info.name || plan->dimension != Dim)
-            throw InputError(fmt::format("{}: is the plan of case '{}' ({}D), not of '{}' ({}D)",
-                                         (plan->folder / "steps.mk").string(), plan->case_name,
-                                         plan->dimension, c.info.name, Dim));
-        const double dt_s = c.time.dt_s.value_or(c.time.dt_nd);
-        for (std::size_t k = 0; k < plan->step_time_s.size(); ++k) {
-            const double expected = static_cast<double>(k) * dt_s;
-            if (std::abs(plan->step_time_s[k] - expected) >
-                1e-6 * std::max(dt_s, std::abs(expected)))
-                throw InputError(fmt::format(
-                    "{}: step {} is planned at t = {:.7g} s, the case's time step puts it at "
-                    "{:.7g} "
-                    "s: the meshes were built for another time step; re-run make (mesher plan)",
-                    (plan->folder / "plan.txt").string(), k, plan->step_time_s[k], expected));
-        }
+    if (m_writing) std::filesystem::create_directories(options.output_folder);
+    if (m_plan) check_plan();
+    m_report.coefficient_names = load_coefficient_names(Dim);
+    if (options.restart_from) {
+        const RestartHeader header = read_restart_header(*options.restart_from, Dim);
+        m_resuming = header.dual_time;
+        if (m_resuming) m_step = header.cycle;
     }
+    m_stage = m_meshes.first_stage(single_mesh, m_step);
+    m_components = m_stage->mesh->components;
+    m_rolling = Dim == 3 && c.motion.roll.has_value();
+    m_tables = std::make_unique<DualTimeTables<Dim>>(
+        options.output_folder, m_report.coefficient_names, m_components, m_rolling);
+    m_freestream_inertial = m_stage->session->boundary().freestream;
+    m_report.periodicity.period_steps = period_steps_of(c);
+}
 
-    UnsteadyReport report;
-    report.coefficient_names = load_coefficient_names(Dim);
-    std::unique_ptr<CsvTable> forces;
-    CsvTable history(options.output_folder / "history.csv", history_columns(Dim));
-    CsvTable steps_table(options.output_folder / "steps.csv", steps_columns);
-
-    // Time levels n and n-1, and the step reached.
-    TimeLevel<Dim> now, before;
-    std::int64_t step = 0;
-    std::optional<RestartData<Dim>> restart;
-    // A dual-time restart resumes at its step; a steady one gives the state at t = 0.
-    const bool restarting = options.restart_from.has_value();
-    const RestartHeader header =
-        restarting ? read_restart_header(*options.restart_from, Dim) : RestartHeader{};
-    if (restarting && header.dual_time) step = header.cycle;
-
-    auto read_mesh = [&](const std::string& stem) {
-        const std::filesystem::path path = plan->mesh_path(stem);
-        StepMesh<Dim> m = read_step_mesh<Dim>(path);
-        if (!m.mesh.case_name.empty() && m.mesh.case_name != c.info.name)
-            throw InputError(fmt::format("{}: is a mesh of case '{}', not of '{}'", path.string(),
-                                         m.mesh.case_name, c.info.name));
-        return m;
-    };
-    // The stage of a mesh: its flow levels, the motion of its components, its snapshots.
-    auto make_stage = [&](std::string stem, std::uint64_t id, const CartesianMesh<Dim>* mesh,
-                          std::unique_ptr<CartesianMesh<Dim>> owned, std::int64_t at_step) {
-        auto stage = std::make_unique<Stage<Dim>>();
-        stage->stem = std::move(stem);
-        stage->id = id;
-        stage->owned = std::move(owned);
-        stage->mesh = stage->owned ? stage->owned.get() : mesh;
-        stage->session = std::make_unique<FlowSession<Dim>>(
-            c, *stage->mesh, options.multigrid_levels, stage->owned.get());
-        stage->motion = std::make_unique<CaseMotion<Dim>>(c, stage->mesh->components);
-        stage->snapshots = std::make_unique<SolutionSnapshots<Dim>>(
-            c.output, options.output_folder, *stage->mesh, stage->session->fine(),
-            stage->session->gas(), stage->session->boundary().freestream, at_step, time_per_index);
-        return stage;
-    };
-
-    std::unique_ptr<Stage<Dim>> stage;
-    if (plan) {
-        const std::string stem = plan->mesh_of(step);
-        StepMesh<Dim> m = read_mesh(stem);
-        stage = make_stage(stem, m.content_id, nullptr,
-                           std::make_unique<CartesianMesh<Dim>>(std::move(m.mesh)), step);
-    } else {
-        stage = make_stage("", options.mesh_id, single_mesh, nullptr, step);
+template <int Dim> void DualTimeRun<Dim>::check_plan() const {
+    const Case& c = m_case;
+    if (m_plan->case_name != c.info.name || m_plan->dimension != Dim)
+        throw InputError(fmt::format("{}: is the plan of case '{}' ({}D), not of '{}' ({}D)",
+                                     (m_plan->folder / "steps.mk").string(), m_plan->case_name,
+                                     m_plan->dimension, c.info.name, Dim));
+    const double dt_s = c.time.dt_s.value_or(c.time.dt_nd);
+    for (std::size_t k = 0; k < m_plan->step_time_s.size(); ++k) {
+        const double expected = static_cast<double>(k) * dt_s;
+        if (std::abs(m_plan->step_time_s[k] - expected) > 1e-6 * std::max(dt_s, std::abs(expected)))
+            throw InputError(fmt::format(
+                "{}: step {} is planned at t = {:.7g} s, the case's time step puts it at {:.7g} "
+                "s: the meshes were built for another time step; re-run make (mesher plan)",
+                (m_plan->folder / "plan.txt").string(), k, m_plan->step_time_s[k], expected));
     }
-    const std::vector<Component> components = stage->mesh->components;
-    const bool rolling = Dim == 3 && c.motion.roll.has_value();
-    forces = std::make_unique<CsvTable>(
-        options.output_folder / "forces.csv",
-        forces_columns(Dim, report.coefficient_names, components, rolling));
-    const Primitive<Dim> freestream_inertial = stage->session->boundary().freestream;
-    const std::size_t leading_columns = Dim == 3 ? 5 : 4;
-    std::vector<std::vector<double>> load_rows; // total coefficients of every step
-    report.periodicity.period_steps = period_steps_of(c);
-    const Gas gas = stage->session->gas();
+}
 
-    if (restarting && !header.dual_time) {
-        // A converged steady state of the step-0 mesh as the start, its momentum taken in the
-        // body axes of t = 0 (the steady solve's freestream is the unturned domain's: the start
-        // is the steady flow when the motion starts at zero roll and pitch).
-        RestartData<Dim> r = read_restart<Dim>(*options.restart_from, c.info.name, stage->id,
-                                               stage->session->fine().cell_count());
-        const MotionState<Dim> m0 = stage->motion->at(0.0);
-        now.body_to_inertial = m0.body_to_inertial;
-        now.q = std::move(r.state);
-        spdlog::info("starting from the steady state of {} (after its {} cycles)",
-                     options.restart_from->string(), r.cycle);
-    } else if (restarting) {
-        RestartData<Dim> r = read_restart<Dim>(*options.restart_from, c.info.name, stage->id,
-                                               stage->session->fine().cell_count());
-        now.q = std::move(r.state);
-        now.time = r.time;
-        now.body_to_inertial = stage->motion->at(now.time).body_to_inertial;
-        if (step > 0) {
-            before.q = std::move(r.previous_state);
-            before.time = r.previous_time;
-            before.body_to_inertial = stage->motion->at(before.time).body_to_inertial;
-        }
-        if (!forces->restore(r.forces_csv) || !history.restore(r.history_csv) ||
-            !steps_table.restore(r.steps_csv))
-            throw InputError(fmt::format("{}: its tables do not match this case's columns",
-                                         options.restart_from->string()));
-        load_rows =
-            coefficient_rows(r.forces_csv, leading_columns, report.coefficient_names.size());
-        spdlog::info("resuming from {} at step {}", options.restart_from->string(), step);
-    } else {
-        const FlowLevel<Dim>& fine = stage->session->fine();
-        const MotionState<Dim> m0 = stage->motion->at(0.0);
-        now.body_to_inertial = m0.body_to_inertial;
-        now.q.resize(fine.cell_count());
-        for (std::size_t i = 0; i < fine.cell_count(); ++i) {
-            Conserved<Dim> q = options.initial_state ? options.initial_state(fine.centroid[i])
-                                                     : gas.conserved<Dim>(freestream_inertial);
-            const Vec<Dim> momentum = q.template segment<Dim>(1);
-            q.template segment<Dim>(1) = m0.body_to_inertial.transpose() * momentum;
-            now.q[i] = q;
-        }
+template <int Dim> UnsteadyReport DualTimeRun<Dim>::run(std::vector<Conserved<Dim>>* final_state) {
+    start();
+    march();
+    finish(final_state);
+    return m_report;
+}
+
+template <int Dim> void DualTimeRun<Dim>::start() {
+    if (!m_options.restart_from)
+        start_from_initial_state();
+    else if (m_resuming)
+        resume_dual_time_restart();
+    else
+        start_from_steady_restart();
+}
+
+template <int Dim> void DualTimeRun<Dim>::start_from_steady_restart() {
+    // A converged steady state of the step-0 mesh as the start, its momentum taken in the body
+    // axes of t = 0 (the steady solve's freestream is the unturned domain's: the start is the
+    // steady flow when the motion starts at zero roll and pitch).
+    RestartData<Dim> r = read_restart<Dim>(*m_options.restart_from, m_case.info.name, m_stage->id,
+                                           m_stage->session->fine().cell_count());
+    m_now.body_to_inertial = m_stage->motion->at(0.0).body_to_inertial;
+    m_now.q = std::move(r.state);
+    spdlog::info("starting from the steady state of {} (after its {} cycles)",
+                 m_options.restart_from->string(), r.cycle);
+}
+
+template <int Dim> void DualTimeRun<Dim>::resume_dual_time_restart() {
+    RestartData<Dim> r = read_restart<Dim>(*m_options.restart_from, m_case.info.name, m_stage->id,
+                                           m_stage->session->fine().cell_count());
+    m_now.q = std::move(r.state);
+    m_now.time = r.time;
+    m_now.body_to_inertial = m_stage->motion->at(m_now.time).body_to_inertial;
+    if (m_step > 0) {
+        m_before.q = std::move(r.previous_state);
+        m_before.time = r.previous_time;
+        m_before.body_to_inertial = m_stage->motion->at(m_before.time).body_to_inertial;
     }
+    if (!m_tables->restore(r))
+        throw InputError(fmt::format("{}: its tables do not match this case's columns",
+                                     m_options.restart_from->string()));
+    m_load_rows = m_tables->total_coefficients(r.forces_csv);
+    spdlog::info("resuming from {} at step {}", m_options.restart_from->string(), m_step);
+}
 
-    auto save_restart = [&]() {
-        if (!writing) return;
-        RestartData<Dim> data;
-        data.case_name = c.info.name;
-        data.mesh_id = stage->id;
-        data.cycle = step;
-        data.state = now.q;
-        data.time = now.time;
-        // A first step has no level before: its own state stands in (never used: BDF1 then).
-        data.previous_state = before.present() ? before.q : now.q;
-        data.previous_time = before.present() ? before.time : now.time;
-        data.forces_csv = forces->text();
-        data.history_csv = history.text();
-        data.steps_csv = steps_table.text();
-        write_restart(restart_path, data);
-        forces->flush();
-        history.flush();
-        steps_table.flush();
-    };
+template <int Dim> void DualTimeRun<Dim>::start_from_initial_state() {
+    const FlowLevel<Dim>& fine = m_stage->session->fine();
+    const Gas gas = m_stage->session->gas();
+    const MotionState<Dim> m0 = m_stage->motion->at(0.0);
+    m_now.body_to_inertial = m0.body_to_inertial;
+    m_now.q.resize(fine.cell_count());
+    for (std::size_t i = 0; i < fine.cell_count(); ++i) {
+        Conserved<Dim> q = m_options.initial_state ? m_options.initial_state(fine.centroid[i])
+                                                   : gas.conserved<Dim>(m_freestream_inertial);
+        const Vec<Dim> momentum = q.template segment<Dim>(1);
+        q.template segment<Dim>(1) = m0.body_to_inertial.transpose() * momentum;
+        m_now.q[i] = q;
+    }
+}
 
-    // Premeshed: the next mesh and its operator, read while the current steps solve.
-    std::future<ReadAhead<Dim>> read_ahead;
-    auto start_read_ahead = [&]() {
-        if (!plan) return;
-        std::int64_t k = step + 1;
-        while (k <= total_steps && plan->mesh_of(k) == stage->stem) ++k;
-        if (k > total_steps) return;
-        const std::uint64_t from_id = stage->id;
-        read_ahead = std::async(std::launch::async, [&, k, from_id]() {
-            ReadAhead<Dim> next;
-            next.step = k;
-            next.stem = plan->mesh_of(k);
-            next.mesh = read_mesh(next.stem);
-            const std::string& op = plan->operator_into(k);
-            if (op == "identity")
-                throw InputError(fmt::format("{}: plans the identity into step {}, whose mesh {} "
-                                             "differs from step {}'s",
-                                             (plan->folder / "steps.mk").string(), k, next.stem,
-                                             k - 1));
-            next.op = read_remap_operator(plan->operator_path(op), from_id, next.mesh.content_id);
-            return next;
-        });
-    };
-    start_read_ahead();
+template <int Dim> void DualTimeRun<Dim>::save_restart() {
+    if (!m_writing) return;
+    RestartData<Dim> data;
+    data.case_name = m_case.info.name;
+    data.mesh_id = m_stage->id;
+    data.cycle = m_step;
+    data.state = m_now.q;
+    data.time = m_now.time;
+    // A first step has no level before: its own state stands in (never used: BDF1 then).
+    data.previous_state = m_before.present() ? m_before.q : m_now.q;
+    data.previous_time = m_before.present() ? m_before.time : m_now.time;
+    m_tables->store(data);
+    write_restart(m_restart_path, data);
+    m_tables->flush();
+}
 
-    Progress progress("physical steps",
-                      static_cast<std::uint64_t>(std::max<std::int64_t>(total_steps - step, 0)));
+template <int Dim> void DualTimeRun<Dim>::march() {
+    m_meshes.read_ahead(m_step, *m_stage, m_total_steps);
+    Progress progress("physical steps", static_cast<std::uint64_t>(
+                                            std::max<std::int64_t>(m_total_steps - m_step, 0)));
     try {
-        while (step < total_steps) {
-            if (options.stop_requested && options.stop_requested()) {
-                report.interrupted = true;
-                spdlog::warn(
-                    "stop requested after step {}: writing the restart file and the tables", step);
+        while (m_step < m_total_steps) {
+            if (m_options.stop_requested && m_options.stop_requested()) {
+                m_report.interrupted = true;
+                spdlog::warn("stop requested after step {}: writing the restart file and the "
+                             "tables",
+                             m_step);
                 break;
             }
-            const auto step_start = Clock::now();
-            double remap_seconds = 0.0, remap_defect = 0.0;
-            double remap_rho_max = 1.0, remap_rho_min = 1.0, remap_mixed = 0.0;
-            bool remapped = false;
-            std::vector<Conserved<Dim>> remapped_start; // the pseudo-time start on a new mesh
-            // 0. A new mesh for step n+1: carry Q^n and Q^{n-1} onto it.
-            if (plan && plan->mesh_of(step + 1) != stage->stem) {
-                ReadAhead<Dim> next = read_ahead.get();
-                if (next.step != step + 1)
-                    throw std::logic_error("read-ahead out of step with the run");
-                const FlowSession<Dim>& from = *stage->session;
-                const std::vector<double> from_volume = stage->mesh->volume;
-                auto to = make_stage(
-                    next.stem, next.mesh.content_id, nullptr,
-                    std::make_unique<CartesianMesh<Dim>>(std::move(next.mesh.mesh)), step);
-                RemapReport rr;
-                rr.step = step + 1;
-                RemapRecord<Dim> record;
-                // Carried into temporaries and swapped in with the stage, so that a failure
-                // leaves the last finished step's state and mesh together for the restart.
-                std::vector<Conserved<Dim>> q_now =
-                    remap_states<Dim>(next.op, from.fine(), from_volume, to->session->fine(),
-                                      to->mesh->volume, now.q, record);
-                std::vector<Conserved<Dim>> q_start = interpolated_states<Dim>(
-                    next.op, from.fine(), to->session->fine(), to->mesh->volume, now.q, q_now);
-                std::vector<Conserved<Dim>> q_before;
-                rr.relative_defect = record.relative_defect;
-                rr.largest_density_ratio = record.largest_density_ratio;
-                rr.smallest_density_ratio = record.smallest_density_ratio;
-                rr.non_physical = record.non_physical;
-                rr.redistributed = record.redistributed;
-                const bool keep_before =
-                    before.present() && c.time.after_remap == TimeSettings::AfterRemap::bdf2;
-                if (keep_before) {
-                    RemapRecord<Dim> earlier;
-                    q_before =
-                        remap_states<Dim>(next.op, from.fine(), from_volume, to->session->fine(),
-                                          to->mesh->volume, before.q, earlier);
-                    rr.non_physical += earlier.non_physical;
-                }
-                stage = std::move(to);
-                now.q = std::move(q_now);
-                remapped_start = std::move(q_start);
-                if (keep_before)
-                    before.q = std::move(q_before);
-                else
-                    before = TimeLevel<Dim>{}; // BDF1 on this step
-                rr.seconds = seconds_since(step_start);
-                remap_seconds = rr.seconds;
-                remap_defect = rr.relative_defect;
-                remap_rho_max = rr.largest_density_ratio;
-                remap_rho_min = rr.smallest_density_ratio;
-                remap_mixed = static_cast<double>(rr.redistributed);
-                remapped = true;
-                spdlog::debug("step {}: remapped onto {}: density {:.4g} to {:.4g} of the source "
-                              "field's extremes ({} non-physical), {} neighbourhoods mixed "
-                              "(then {:.4g} to {:.4g}), totals changed by {:.2e} (relative)",
-                              step + 1, stage->stem, record.smallest_density_ratio,
-                              record.largest_density_ratio, record.non_physical,
-                              record.redistributed, record.mixed_smallest_density_ratio,
-                              record.mixed_largest_density_ratio, record.relative_defect);
-                report.remaps.push_back(rr);
-                start_read_ahead();
-            }
-            Stage<Dim>& st = *stage;
-            FlowSession<Dim>& session = *st.session;
-            const std::vector<FlowLevel<Dim>>& levels = session.levels();
-            const FlowLevel<Dim>& fine = session.fine();
-            Multigrid<Dim>& mg = session.multigrid();
-
-            const double t1 = now.time + dt;
-            const MotionState<Dim> m1 = st.motion->at(t1, dt);
-
-            // 1. What the boundaries and faces see at t_{n+1}.
-            BoundaryData<Dim> boundary = session.boundary();
-            boundary.freestream.u = m1.body_to_inertial.transpose() * freestream_inertial.u;
-            mg.set_boundary(boundary);
-            for (std::size_t k = 0; k < levels.size(); ++k)
-                mg.set_face_motion(k, face_motion_of(levels[k], m1.domain, m1.components));
-
-            // 2. The earlier levels in the body axes of t_{n+1}, and the BDF source.
-            std::vector<Conserved<Dim>> q_n = now.q, q_nm1;
-            turn_momentum(q_n, now.body_to_inertial, m1.body_to_inertial);
-            if (before.present()) {
-                q_nm1 = before.q;
-                turn_momentum(q_nm1, before.body_to_inertial, m1.body_to_inertial);
-            }
-            const BdfCoefficients bdf =
-                bdf_coefficients(order, dt, before.present() ? now.time - before.time : 0.0);
-            std::vector<Conserved<Dim>> source(fine.cell_count());
-            for (std::size_t i = 0; i < source.size(); ++i) {
-                Conserved<Dim> b = bdf.a1 * q_n[i];
-                if (before.present() && bdf.a2 != 0.0) b += bdf.a2 * q_nm1[i];
-                source[i] = fine.volume[i] * b;
-            }
-            mg.set_physical_time(bdf.a0, std::move(source));
-
-            // 3. Pseudo time from Q^n, its extrapolation, or on a new mesh the interpolated Q^n
-            //    (interpolated_states: the conservative one is far off in swept cells).
-            std::vector<Conserved<Dim>>& q = mg.solution();
-            if (remapped) {
-                q = std::move(remapped_start);
-                turn_momentum(q, now.body_to_inertial, m1.body_to_inertial);
-            } else {
-                q = q_n;
-            }
-            if (c.time.predictor == TimeSettings::Predictor::linear && before.present() &&
-                !remapped)
-                for (std::size_t i = 0; i < q.size(); ++i) {
-                    const Conserved<Dim> guess = 2.0 * q_n[i] - q_nm1[i];
-                    if (is_physical<Dim>(guess)) q[i] = guess;
-                }
-            const std::size_t guards_before = mg.positivity_guards();
-            StepReport sr;
-            sr.step = step + 1;
-            sr.time_nd = t1 * to_nd;
-            double first = 0.0;
-            const LoadReference reference = load_reference(c, m1.incidence_deg);
-            // The loads of the last fine residual (the cycle's smoothed state), for the window.
-            LoadsWindow settling(static_cast<std::size_t>(c.time.inner_loads_window),
-                                 c.time.inner_loads_tolerance);
-            for (int cycle = 1; cycle <= c.time.inner_cycles; ++cycle) {
-                mg.discretization(0).reset_positivity_fallbacks();
-                mg.cycle(0);
-                const Conserved<Dim> norms = residual_norms<Dim>(mg.residual(0), fine);
-                if (!norms.allFinite()) {
-                    const std::int64_t bad = first_non_finite<Dim>(mg.solution(), mg.residual(0));
-                    const std::size_t cell = bad >= 0
-                                                 ? static_cast<std::size_t>(bad)
-                                                 : worst_residual_cell<Dim>(mg.residual(0), fine);
-                    const Vec<Dim>& x = fine.centroid[cell];
-                    throw NumericalFailure(fmt::format(
-                        "step {}, inner cycle {}: non-finite solution in cell {} at ({:.6g}){}",
-                        step + 1, cycle, cell,
-                        fmt::join(std::vector<double>(x.data(), x.data() + Dim), ", "),
-                        writing ? fmt::format("; the state after step {} is in {}", step,
-                                              restart_path.string())
-                                : std::string()));
-                }
-                if (cycle == 1) first = norms[0];
-                sr.inner_cycles = cycle;
-                sr.orders = norms[0] > 0.0 && first > 0.0 ? std::log10(first / norms[0])
-                                                          : std::numeric_limits<double>::infinity();
-                std::vector<double> row{static_cast<double>(step + 1), static_cast<double>(cycle)};
-                for (int e = 0; e < Dim + 2; ++e) row.push_back(norms[e]);
-                history.add_row(row);
-                if (sr.orders >= drop || norms[0] <= round_off_residual) {
-                    sr.converged = true;
-                    break;
-                }
-                if (c.time.inner_loads_window > 0 &&
-                    settling.add_and_check(load_coefficients(
-                        Dim, turned(m1.loads_frame, session.loads().first), reference))) {
-                    sr.converged = sr.loads_settled = true;
-                    break;
-                }
-            }
-            // 4. The loads of Q^{n+1} (the residual evaluation refreshes the wall fluxes).
-            mg.evaluate_residual(0);
-            ++step;
-            before = std::move(now);
-            now.q = mg.solution();
-            now.time = t1;
-            now.body_to_inertial = m1.body_to_inertial;
-
-            const auto [total, per_component] = session.loads();
-            const std::vector<double> coefficients =
-                load_coefficients(Dim, turned(m1.loads_frame, total), reference);
-            const double time_column = c.time_scale ? t1 * st.motion->seconds_per_unit()
-                                                    : t1 * to_nd; // seconds where known
-            std::vector<double> frow =
-                Dim == 3 ? std::vector<double>{static_cast<double>(step), time_column, t1 * to_nd,
-                                               m1.roll_deg, m1.deflection_deg}
-                         : std::vector<double>{static_cast<double>(step), time_column, t1 * to_nd,
-                                               m1.incidence_deg};
-            frow.insert(frow.end(), coefficients.begin(), coefficients.end());
-            if (!components.empty())
-                for (const auto& l : per_component) {
-                    const auto cc = load_coefficients(Dim, turned(m1.loads_frame, l), reference);
-                    frow.insert(frow.end(), cc.begin(), cc.end());
-                }
-            if (rolling) {
-                const auto cc = load_coefficients(Dim, total, reference);
-                frow.insert(frow.end(), cc.begin(), cc.end());
-            }
-            forces->add_row(frow);
-            report.coefficients.push_back(coefficients);
-            load_rows.push_back(coefficients);
-            PeriodicReport& periodicity = report.periodicity;
-            const bool was_periodic = periodicity.periodic;
-            check_periodicity(periodicity, load_rows, c.time.periodic_tolerance);
-            if (periodicity.periodic && !was_periodic)
-                spdlog::info("periodic at step {}: every load coefficient of the last {} steps "
-                             "repeats the period before within {:.2g} (tolerance {:g})",
-                             step, periodicity.period_steps, periodicity.largest_change,
-                             c.time.periodic_tolerance);
-            if (writing && !periodicity.averages.empty())
-                write_averages(options.output_folder / "averages.csv", periodicity, step,
-                               report.coefficient_names);
-
-            sr.seconds = seconds_since(step_start);
-            steps_table.add_row(
-                {static_cast<double>(step), sr.time_nd, static_cast<double>(sr.inner_cycles),
-                 sr.orders, sr.seconds, remap_seconds,
-                 static_cast<double>(mg.positivity_guards() - guards_before), remap_defect,
-                 remap_rho_max, remap_rho_min, remap_mixed, sr.loads_settled ? 1.0 : 0.0});
-            report.step_reports.push_back(sr);
-            if (st.snapshots->due(step)) {
-                const PointPlacement place =
-                    placement_of<Dim>(m1.body_to_inertial, m1.domain.pivot);
-                st.snapshots->write(step, false, mg.discretization(0), now.q, mg.residual(0),
-                                    c.output.frame == OutputSettings::Frame::inertial ? &place
-                                                                                      : nullptr);
-            }
-            if (c.output.restart_every > 0 && step % c.output.restart_every == 0) save_restart();
-            if (writing && step % 10 == 0) {
-                forces->flush();
-                history.flush();
-                steps_table.flush();
-            }
-            progress.advance();
-            spdlog::info(
-                "step {:5d}/{}  t* {:.5g}  {:2d} inner cycles, {:.2f} orders{}  {} {:.5f}  {} "
-                "{:.5f}  {:.2f} s{}",
-                step, total_steps, sr.time_nd, sr.inner_cycles, sr.orders,
-                sr.loads_settled ? " (loads settled)"
-                : sr.converged   ? ""
-                                 : " (cap)",
-                report.coefficient_names[0], coefficients[0], report.coefficient_names[1],
-                coefficients[1], sr.seconds,
-                remapped ? fmt::format(" (remap {:.2f} s)", remap_seconds) : std::string());
-            if (c.time.stop_when_periodic && report.periodicity.periodic) {
-                spdlog::info("stopping: periodic (time.stop_when_periodic)");
-                break;
-            }
+            if (!take_step(progress)) break;
         }
     } catch (...) {
         // Bad input found mid-run (a mesh or operator read ahead), or a numerical failure: the
         // last finished step is kept as the restart.
         save_restart();
-        if (read_ahead.valid()) read_ahead.wait();
+        m_meshes.wait();
         throw;
     }
-    if (read_ahead.valid()) read_ahead.wait(); // a read-ahead beyond a stop: let it finish
-    report.steps = step;
-    if (final_state) {
-        *final_state = now.q;
-        turn_momentum(*final_state, now.body_to_inertial, Rotation<Dim>::Identity().eval());
+    m_meshes.wait(); // a read-ahead beyond a stop: let it finish
+}
+
+template <int Dim> bool DualTimeRun<Dim>::take_step(Progress& progress) {
+    const auto step_start = Clock::now();
+    std::optional<MeshChange<Dim>> change = remap_onto_next_mesh(step_start);
+    const double t1 = m_now.time + m_dt;
+    const MotionState<Dim> m1 = m_stage->motion->at(t1, m_dt);
+    prepare_step(m1, change ? &change->start : nullptr);
+    InnerIteration inner = iterate_in_pseudo_time(t1, m1);
+    const std::vector<double> coefficients =
+        record_step(inner, t1, m1, change ? change->report : RemapReport{}, step_start);
+    progress.advance();
+    log_step(inner.report, coefficients, change);
+    if (m_case.time.stop_when_periodic && m_report.periodicity.periodic) {
+        spdlog::info("stopping: periodic (time.stop_when_periodic)");
+        return false;
     }
-    if (writing) {
+    return true;
+}
+
+template <int Dim> std::optional<MeshChange<Dim>>
+DualTimeRun<Dim>::remap_onto_next_mesh(Clock::time_point step_start) {
+    if (!m_meshes.changes_mesh(m_step + 1, *m_stage)) return std::nullopt;
+    ReadAhead<Dim> next = m_meshes.take(m_step + 1);
+    const FlowLevel<Dim>& from = m_stage->session->fine();
+    const std::vector<double>& from_volume = m_stage->mesh->volume;
+    std::unique_ptr<Stage<Dim>> to = m_meshes.stage_of(next, m_step);
+    const FlowLevel<Dim>& onto = to->session->fine();
+    const std::vector<double>& onto_volume = to->mesh->volume;
+    // Carried into temporaries and swapped in with the stage, so that a failure leaves the last
+    // finished step's state and mesh together for the restart.
+    RemapRecord<Dim> record;
+    std::vector<Conserved<Dim>> q_now =
+        remap_states<Dim>(next.op, from, from_volume, onto, onto_volume, m_now.q, record);
+    MeshChange<Dim> change;
+    change.start = interpolated_states<Dim>(next.op, from, onto, onto_volume, m_now.q, q_now);
+    change.report = remap_report_of(m_step + 1, record);
+    // BDF2 needs Q^{n-1} on the new mesh too; time.after_remap = "bdf1" drops it.
+    const bool keep_before =
+        m_before.present() && m_case.time.after_remap == TimeSettings::AfterRemap::bdf2;
+    std::vector<Conserved<Dim>> q_before;
+    if (keep_before) {
+        RemapRecord<Dim> earlier;
+        q_before =
+            remap_states<Dim>(next.op, from, from_volume, onto, onto_volume, m_before.q, earlier);
+        change.report.non_physical += earlier.non_physical;
+    }
+    m_stage = std::move(to);
+    m_now.q = std::move(q_now);
+    if (keep_before)
+        m_before.q = std::move(q_before);
+    else
+        m_before = TimeLevel<Dim>{}; // BDF1 on this step
+    change.report.seconds = seconds_since(step_start);
+    log_remap(m_step + 1, m_stage->stem, record);
+    m_report.remaps.push_back(change.report);
+    m_meshes.read_ahead(m_step, *m_stage, m_total_steps);
+    return change;
+}
+
+template <int Dim>
+void DualTimeRun<Dim>::prepare_step(const MotionState<Dim>& m1,
+                                    std::vector<Conserved<Dim>>* remapped_start) {
+    // 1. What the boundaries and faces see at t_{n+1}.
+    set_motion(m1);
+    // 2. The earlier levels in the body axes of t_{n+1}, and the BDF source.
+    std::vector<Conserved<Dim>> q_n = m_now.q, q_nm1;
+    turn_momentum(q_n, m_now.body_to_inertial, m1.body_to_inertial);
+    if (m_before.present()) {
+        q_nm1 = m_before.q;
+        turn_momentum(q_nm1, m_before.body_to_inertial, m1.body_to_inertial);
+    }
+    set_bdf_source(q_n, q_nm1);
+    // 3. Pseudo time from Q^n, its extrapolation, or on a new mesh the interpolated Q^n.
+    std::vector<Conserved<Dim>>& q = m_stage->session->multigrid().solution();
+    if (remapped_start) {
+        q = std::move(*remapped_start);
+        turn_momentum(q, m_now.body_to_inertial, m1.body_to_inertial);
+    } else {
+        q = q_n;
+    }
+    if (m_case.time.predictor == TimeSettings::Predictor::linear && m_before.present() &&
+        !remapped_start)
+        for (std::size_t i = 0; i < q.size(); ++i) {
+            const Conserved<Dim> guess = 2.0 * q_n[i] - q_nm1[i];
+            if (is_physical<Dim>(guess)) q[i] = guess;
+        }
+}
+
+template <int Dim> void DualTimeRun<Dim>::set_motion(const MotionState<Dim>& m1) {
+    FlowSession<Dim>& session = *m_stage->session;
+    Multigrid<Dim>& mg = session.multigrid();
+    BoundaryData<Dim> boundary = session.boundary();
+    boundary.freestream.u = m1.body_to_inertial.transpose() * m_freestream_inertial.u;
+    mg.set_boundary(boundary);
+    const std::vector<FlowLevel<Dim>>& levels = session.levels();
+    for (std::size_t k = 0; k < levels.size(); ++k)
+        mg.set_face_motion(k, face_motion_of(levels[k], m1.domain, m1.components));
+}
+
+template <int Dim> void DualTimeRun<Dim>::set_bdf_source(const std::vector<Conserved<Dim>>& q_n,
+                                                         const std::vector<Conserved<Dim>>& q_nm1) {
+    const FlowLevel<Dim>& fine = m_stage->session->fine();
+    const BdfCoefficients bdf =
+        bdf_coefficients(m_bdf_order, m_dt, m_before.present() ? m_now.time - m_before.time : 0.0);
+    std::vector<Conserved<Dim>> source(fine.cell_count());
+    for (std::size_t i = 0; i < source.size(); ++i) {
+        Conserved<Dim> b = bdf.a1 * q_n[i];
+        if (m_before.present() && bdf.a2 != 0.0) b += bdf.a2 * q_nm1[i];
+        source[i] = fine.volume[i] * b;
+    }
+    m_stage->session->multigrid().set_physical_time(bdf.a0, std::move(source));
+}
+
+template <int Dim>
+InnerIteration DualTimeRun<Dim>::iterate_in_pseudo_time(double t1, const MotionState<Dim>& m1) {
+    const FlowSession<Dim>& session = *m_stage->session;
+    Multigrid<Dim>& mg = m_stage->session->multigrid();
+    const std::size_t guards_before = mg.positivity_guards();
+    InnerIteration inner;
+    StepReport& sr = inner.report;
+    sr.step = m_step + 1;
+    sr.time_nd = t1 * m_to_nd;
+    const LoadReference reference = load_reference(m_case, m1.incidence_deg);
+    PseudoTimeIteration<Dim> iteration(mg, session.fine(), inner_criteria(m_case));
+    for (int cycle = 1; cycle <= m_case.time.inner_cycles; ++cycle) {
+        const Conserved<Dim>& norms = iteration.cycle();
+        if (const std::optional<CycleFailure>& failure = iteration.failure())
+            throw NumericalFailure(
+                fmt::format("step {}, inner cycle {}: non-finite solution in {}{}", m_step + 1,
+                            cycle, cell_location(session.fine(), failure->cell),
+                            m_writing ? fmt::format("; the state after step {} is in {}", m_step,
+                                                    m_restart_path.string())
+                                      : std::string()));
+        sr.inner_cycles = cycle;
+        sr.orders = iteration.orders();
+        m_tables->add_inner_cycle(m_step + 1, cycle, norms);
+        if (iteration.residual_converged()) {
+            sr.converged = true;
+            break;
+        }
+        // The loads of the last fine residual (the cycle's smoothed state).
+        if (iteration.watches_loads() &&
+            iteration.loads_settled(
+                load_coefficients(Dim, turned(m1.loads_frame, session.loads().first), reference))) {
+            sr.converged = sr.loads_settled = true;
+            break;
+        }
+    }
+    inner.positivity_guards = mg.positivity_guards() - guards_before;
+    return inner;
+}
+
+template <int Dim> std::vector<double>
+DualTimeRun<Dim>::record_step(InnerIteration& inner, double t1, const MotionState<Dim>& m1,
+                              const RemapReport& remap, Clock::time_point step_start) {
+    // The loads of Q^{n+1} (the residual evaluation refreshes the wall fluxes).
+    m_stage->session->multigrid().evaluate_residual(0);
+    ++m_step;
+    m_before = std::move(m_now);
+    m_now.q = m_stage->session->multigrid().solution();
+    m_now.time = t1;
+    m_now.body_to_inertial = m1.body_to_inertial;
+
+    const StepCoefficients coefficients = step_coefficients(m1);
+    const double time_column = m_case.time_scale ? t1 * m_stage->motion->seconds_per_unit()
+                                                 : t1 * m_to_nd; // seconds where known
+    m_tables->add_forces(m_step, time_column, t1 * m_to_nd, m1, coefficients);
+    m_report.coefficients.push_back(coefficients.total);
+    update_periodicity(coefficients.total);
+
+    StepReport& sr = inner.report;
+    sr.seconds = seconds_since(step_start);
+    m_tables->add_step(sr, inner.positivity_guards, remap);
+    m_report.step_reports.push_back(sr);
+    if (m_stage->snapshots->due(m_step)) write_snapshot(m1, false);
+    if (m_case.output.restart_every > 0 && m_step % m_case.output.restart_every == 0)
         save_restart();
-        Multigrid<Dim>& mg = stage->session->multigrid();
-        mg.evaluate_residual(0);
-        const MotionState<Dim> m = stage->motion->at(now.time);
-        const PointPlacement place = placement_of<Dim>(m.body_to_inertial, m.domain.pivot);
-        stage->snapshots->write(step, true, mg.discretization(0), now.q, mg.residual(0),
-                                c.output.frame == OutputSettings::Frame::inertial ? &place
-                                                                                  : nullptr);
+    if (m_writing && m_step % 10 == 0) m_tables->flush();
+    return coefficients.total;
+}
+
+template <int Dim>
+StepCoefficients DualTimeRun<Dim>::step_coefficients(const MotionState<Dim>& m1) const {
+    const LoadReference reference = load_reference(m_case, m1.incidence_deg);
+    const auto [total, per_component] = m_stage->session->loads();
+    StepCoefficients c;
+    c.total = load_coefficients(Dim, turned(m1.loads_frame, total), reference);
+    if (!m_components.empty())
+        for (const auto& l : per_component)
+            c.per_component.push_back(load_coefficients(Dim, turned(m1.loads_frame, l), reference));
+    if (m_rolling) c.rolling_total = load_coefficients(Dim, total, reference);
+    return c;
+}
+
+template <int Dim>
+void DualTimeRun<Dim>::update_periodicity(const std::vector<double>& coefficients) {
+    m_load_rows.push_back(coefficients);
+    PeriodicReport& periodicity = m_report.periodicity;
+    const bool was_periodic = periodicity.periodic;
+    check_periodicity(periodicity, m_load_rows, m_case.time.periodic_tolerance);
+    if (periodicity.periodic && !was_periodic)
+        spdlog::info("periodic at step {}: every load coefficient of the last {} steps repeats "
+                     "the period before within {:.2g} (tolerance {:g})",
+                     m_step, periodicity.period_steps, periodicity.largest_change,
+                     m_case.time.periodic_tolerance);
+    if (m_writing && !periodicity.averages.empty())
+        write_averages(m_options.output_folder / "averages.csv", periodicity, m_step,
+                       m_report.coefficient_names);
+}
+
+template <int Dim> void DualTimeRun<Dim>::write_snapshot(const MotionState<Dim>& m, bool final) {
+    Multigrid<Dim>& mg = m_stage->session->multigrid();
+    const PointPlacement place = placement_of<Dim>(m.body_to_inertial, m.domain.pivot);
+    m_stage->snapshots->write(m_step, final, mg.discretization(0), m_now.q, mg.residual(0),
+                              m_case.output.frame == OutputSettings::Frame::inertial ? &place
+                                                                                     : nullptr);
+}
+
+template <int Dim>
+void DualTimeRun<Dim>::log_step(const StepReport& s, const std::vector<double>& coefficients,
+                                const std::optional<MeshChange<Dim>>& change) const {
+    const std::vector<std::string>& names = m_report.coefficient_names;
+    spdlog::info("step {:5d}/{}  t* {:.5g}  {:2d} inner cycles, {:.2f} orders{}  {} {:.5f}  {} "
+                 "{:.5f}  {:.2f} s{}",
+                 s.step, m_total_steps, s.time_nd, s.inner_cycles, s.orders,
+                 s.loads_settled ? " (loads settled)"
+                 : s.converged   ? ""
+                                 : " (cap)",
+                 names[0], coefficients[0], names[1], coefficients[1], s.seconds,
+                 change ? fmt::format(" (remap {:.2f} s)", change->report.seconds) : std::string());
+}
+
+template <int Dim> void DualTimeRun<Dim>::finish(std::vector<Conserved<Dim>>* final_state) {
+    m_report.steps = m_step;
+    if (final_state) {
+        *final_state = m_now.q;
+        turn_momentum(*final_state, m_now.body_to_inertial, Rotation<Dim>::Identity().eval());
     }
-    const PeriodicReport& periodicity = report.periodicity;
-    if (periodicity.period_steps > 0 && !periodicity.averages.empty())
-        spdlog::info("{} over the last period ({} steps, largest change from the one before "
-                     "{:.3g}): averages {}",
-                     periodicity.periodic
-                         ? fmt::format("periodic since step {}", periodicity.periodic_at)
-                         : std::string("NOT periodic"),
-                     periodicity.period_steps, periodicity.largest_change,
-                     fmt::join(periodicity.averages, ", "));
-    else if (periodicity.period_steps > 0)
-        spdlog::info("not one whole period run ({} steps a period): no averages",
-                     periodicity.period_steps);
-    report.seconds = seconds_since(start);
+    if (m_writing) {
+        save_restart();
+        m_stage->session->multigrid().evaluate_residual(0);
+        write_snapshot(m_stage->motion->at(m_now.time), true);
+    }
+    log_periodicity(m_report.periodicity);
+    m_report.seconds = seconds_since(m_start);
+    log_summary();
+}
+
+template <int Dim> void DualTimeRun<Dim>::log_summary() const {
+    const UnsteadyReport& r = m_report;
+    if (r.step_reports.empty()) return;
     int cycles = 0;
     double remap_seconds = 0.0;
-    for (const auto& s : report.step_reports) cycles += s.inner_cycles;
-    for (const auto& r : report.remaps) remap_seconds += r.seconds;
-    if (!report.step_reports.empty()) {
-        const double n = static_cast<double>(report.step_reports.size());
-        spdlog::info(
-            "unsteady: {} steps ({} this run), {:.1f} inner cycles per step, {:.2f} s per "
-            "step, {:.2f} s in all ({} threads), peak memory {} bytes per cell{}",
-            report.steps, report.step_reports.size(), cycles / n, report.seconds / n,
-            report.seconds, solver_threads(),
-            peak_memory_bytes() / std::max<std::size_t>(stage->session->fine().cell_count(), 1),
-            report.remaps.empty() ? std::string()
-                                  : fmt::format("; {} remaps, {:.2f} s in all ({:.1f}% of the run)",
-                                                report.remaps.size(), remap_seconds,
-                                                100.0 * remap_seconds / report.seconds));
-    }
-    return report;
+    for (const auto& s : r.step_reports) cycles += s.inner_cycles;
+    for (const auto& remap : r.remaps) remap_seconds += remap.seconds;
+    const double n = static_cast<double>(r.step_reports.size());
+    spdlog::info(
+        "unsteady: {} steps ({} this run), {:.1f} inner cycles per step, {:.2f} s per step, "
+        "{:.2f} s in all ({} threads), peak memory {} bytes per cell{}",
+        r.steps, r.step_reports.size(), cycles / n, r.seconds / n, r.seconds, solver_threads(),
+        peak_memory_bytes() / std::max<std::size_t>(m_stage->session->fine().cell_count(), 1),
+        r.remaps.empty()
+            ? std::string()
+            : fmt::format("; {} remaps, {:.2f} s in all ({:.1f}% of the run)", r.remaps.size(),
+                          remap_seconds, 100.0 * remap_seconds / r.seconds));
 }
 
 } // namespace
@@ -683,13 +613,13 @@ UnsteadyReport run_dual_time(const Case& c, const CartesianMesh<Dim>* single_mes
 template <int Dim> UnsteadyReport solve_unsteady(const Case& c, const CartesianMesh<Dim>& mesh,
                                                  const UnsteadyOptions<Dim>& options,
                                                  std::vector<Conserved<Dim>>* final_state) {
-    return run_dual_time<Dim>(c, &mesh, nullptr, options, final_state);
+    return DualTimeRun<Dim>(c, &mesh, nullptr, options).run(final_state);
 }
 
 template <int Dim> UnsteadyReport solve_premeshed(const Case& c, const PremeshedPlan& plan,
                                                   const UnsteadyOptions<Dim>& options,
                                                   std::vector<Conserved<Dim>>* final_state) {
-    return run_dual_time<Dim>(c, nullptr, &plan, options, final_state);
+    return DualTimeRun<Dim>(c, nullptr, &plan, options).run(final_state);
 }
 
 template UnsteadyReport solve_unsteady(const Case&, const CartesianMesh<2>&,
