@@ -38,8 +38,9 @@ for size in $sizes; do
   mkdir -p "$dir"
   case $size in
     1m) cp "$top/cases/rm1-roll/case.toml" "$dir/case.toml" ;;
-    0.3m) sed -e 's/^max_level = 10 /max_level = 9  /' -e 's/^max_level = 12 /max_level = 11 /' \
-              -e 's/^cell_size = 0.125/cell_size = 0.25/' "$top/cases/rm1-roll/case.toml" > "$dir/case.toml" ;;
+    0.3m) sed -e 's/^max_level = 10 /max_level = 9  /' -e 's/^max_level = 12\b/max_level = 11/' \
+              -e 's/^cell_size = 0.125/cell_size = 0.25/' "$top/cases/rm1-roll/case.toml" > "$dir/case.toml"
+          ! grep -q "^max_level = 1[02]" "$dir/case.toml" || { echo "0.3m: a level left unlowered" >&2; exit 1; } ;;
     *) echo "unknown size $size (1m or 0.3m)" >&2; exit 2 ;;
   esac
   [ "$dir/mesh.cwm" -nt "$mesher" ] && [ "$dir/mesh.cwm" -nt "$dir/case.toml" ] ||
