@@ -16,6 +16,7 @@ MultigridSettings multigrid_settings_of(const SolverSettings& s, int dimension) 
     MultigridSettings m;
     m.rk_coefficients = s.rk_coefficients;
     m.cfl = s.cfl.value_or(default_cfl(dimension));
+    m.wall_cfl = s.wall_cfl.value_or(m.cfl);
     m.w_cycle = s.cycle == "W";
     m.pre_smoothing = s.pre_smoothing;
     m.post_smoothing = s.post_smoothing;

@@ -229,6 +229,8 @@ struct SolverSettings {
     /// the cell's own, in [0, 1) (0: no floor; solver/reconstruction/limiters.hpp).
     double positivity_floor = 0.5;
     std::optional<double> cfl; ///< pseudo-time CFL number of the smoother (default per dimension)
+    /// The smoother's CFL number in control volumes with a wall (cut cells); unset: cfl.
+    std::optional<double> wall_cfl;
     std::vector<double> rk_coefficients{0.0695, 0.1602, 0.2898, 0.5060, 1.0}; ///< stage alphas
     int multigrid_levels = 0;   ///< levels used, the fine one included; 0: all in the mesh
     std::string cycle = "W";    ///< "V" or "W"

@@ -17,6 +17,7 @@ SolverSettings read_solver(std::optional<TomlTable>& table) {
     s.positivity_floor =
         t.number_or("positivity_floor", s.positivity_floor, Range{0.0, 1.0, false, true});
     s.cfl = t.optional_number("cfl", Range{0.0, 100.0, true, false});
+    s.wall_cfl = t.optional_number("wall_cfl", Range{0.0, 100.0, true, false});
     if (t.has("rk_coefficients")) {
         s.rk_coefficients = t.numbers("rk_coefficients", 0, Range{0.0, 1.0, true, false});
         if (s.rk_coefficients.size() > 8) t.fail("rk_coefficients", "at most 8 stages");

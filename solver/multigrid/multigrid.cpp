@@ -43,6 +43,11 @@ Multigrid<Dim>::Multigrid(const std::vector<FlowLevel<Dim>>& levels, const Gas& 
             L.forcing.assign(n, State::Zero());
             L.q_restricted.assign(n, free);
         }
+        if (settings.wall_cfl > 0.0 && settings.wall_cfl != settings.cfl) {
+            L.walled.assign(n, 0);
+            for (const std::int32_t cell : levels[k].wall_cell)
+                L.walled[static_cast<std::size_t>(cell)] = 1;
+        }
         if (k > 0 && settings.correction_smoothing > 0.0) {
             L.neighbours.assign(n, 0.0);
             for (const auto& cells : levels[k].face_cells) {
@@ -102,10 +107,11 @@ template <int Dim> void Multigrid<Dim>::smooth(std::size_t k) {
     for (std::size_t stage = 0; stage < alphas.size(); ++stage) {
         L.residual->residual(L.q, L.r, stage == 0);
         const double step = alphas[stage] * m_settings.cfl;
+        const double wall_step = alphas[stage] * m_settings.wall_cfl;
         for_cells(n, [&](std::size_t i) {
             State rate = L.r[i];
             if (L.forced) rate += L.forcing[i];
-            const double tau = step / L.lambda[i];
+            const double tau = (L.walled.empty() || !L.walled[i] ? step : wall_step) / L.lambda[i];
             // Dual time: c V Q at the new stage value (Melson et al.), in the denominator.
             // One division per cell, not one per component (10% of an RM-1 W-cycle was this
             // loop's divisions).

@@ -3,7 +3,8 @@
 /// Pseudo-time smoothing and FAS multigrid on the agglomerated levels.
 ///
 /// Smoother: m-stage Runge-Kutta with local time steps (Jameson), stage k:
-///   Q^(k) = Q^(0) - alpha_k (cfl / lambda) (R(Q^(k-1)) + P),
+///   Q^(k) = Q^(0) - alpha_k (cfl / lambda) (R(Q^(k-1)) + P)
+/// (wall_cfl instead of cfl in the cells with a wall piece),
 /// lambda the convective spectral radius of the cell (level_residual.hpp), P the FAS forcing
 /// (zero on the fine level). Gradients and limiters are computed in the first stage and frozen
 /// in the others. A stage that would leave a cell with rho <= 0 or p <= 0 leaves that cell at
@@ -27,6 +28,7 @@
 #include "solver/discretization/level_residual.hpp"
 #include "solver/mesh/flow_level.hpp"
 
+#include <cstdint>
 #include <memory>
 #include <vector>
 
@@ -35,6 +37,14 @@ namespace cartwheel {
 struct MultigridSettings {
     std::vector<double> rk_coefficients{0.0695, 0.1602, 0.2898, 0.5060, 1.0};
     double cfl = 2.0;
+    /// The CFL number in the cells with a wall piece (cut cells, and the coarse cells holding
+    /// them); 0: cfl. A cut cell that is a thin slab under a full face (RM-1's canard trailing
+    /// edges at 15 deg: 0.15 of its leaf box, one face and the wall carrying nearly all its
+    /// flux) takes cfl V / lambda as if its flux were spread over all directions, so along that
+    /// one direction its Courant number is about three times an uncut cell's; there the default
+    /// 6 kept the cells in a two-step oscillation and the residual at 1.9 orders, 2 converges
+    /// them (docs/solver.md, "Cut cells and the CFL number").
+    double wall_cfl = 0.0;
     bool w_cycle = true;
     int pre_smoothing = 2;
     int post_smoothing = 0;
@@ -132,6 +142,8 @@ template <int Dim> class Multigrid {
         /// nothing).
         std::vector<State> q, q_start, q_restricted, forcing, r, r_restricted;
         std::vector<double> lambda;
+        /// Cells with a wall piece (filled only when wall_cfl differs from cfl).
+        std::vector<std::uint8_t> walled;
         /// Correction smoothing (coarse levels): face neighbours per cell, and their sums.
         std::vector<double> neighbours;
         std::vector<State> neighbour_sum;

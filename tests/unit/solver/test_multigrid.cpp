@@ -3,6 +3,7 @@
 // the same case on the fine grid alone is recorded for the comparison (cycles, wall time), and
 // the cycle with smoothed coarse-level corrections (solver.correction_smoothing) converges too.
 #include "solver/mesh/flow_levels.hpp"
+#include "solver/session/flow_session.hpp"
 #include "solver/steady/steady_solver.hpp"
 #include "tests/support/validation_table.hpp"
 #include "tests/unit/solver/solver_case.hpp"
@@ -113,6 +114,46 @@ TEST(Multigrid, CoarseLevelsKeepThePitchedTrailingEdgesSidesApart) {
         table.record(name, "orders in 150 W-cycles (at least 4)", 4.0, report.orders, 16.0));
     table.record(name, "positivity guards", 0.0, static_cast<double>(report.positivity_guards),
                  1e30);
+}
+
+// solver.wall_cfl: a one-stage smoothing step from the freestream moves the cells with a wall
+// piece by wall_cfl / cfl of what the same step moves them with cfl alone (the update is linear
+// in the step there), and every other cell exactly as much.
+TEST(Multigrid, WallCflScalesTheStepOfTheCellsWithAWallOnly) {
+    Case c = load_case(test::test_data_dir() / "solver/naca0012_m08.toml");
+    const CartesianMesh<2> mesh = test::mesh_of<2>(c, 8);
+    c.solver.rk_coefficients = {1.0};
+    c.solver.cfl = 1.0;
+    auto change_after_one_step = [&](std::optional<double> wall_cfl) {
+        Case with = c;
+        with.solver.wall_cfl = wall_cfl;
+        FlowSession<2> session(with, mesh, 1);
+        Multigrid<2>& mg = session.multigrid();
+        const std::vector<Conserved<2>> start = mg.solution();
+        mg.smooth(0);
+        std::vector<Conserved<2>> change(start.size());
+        for (std::size_t i = 0; i < start.size(); ++i) change[i] = mg.solution()[i] - start[i];
+        return std::pair{change, session.fine().wall_cell};
+    };
+    const auto [full, walls] = change_after_one_step(std::nullopt);
+    const auto [same, unused] = change_after_one_step(1.0);
+    const auto [half, unused2] = change_after_one_step(0.5);
+    std::vector<char> walled(full.size(), 0);
+    for (const auto cell : walls) walled[static_cast<std::size_t>(cell)] = 1;
+    std::size_t wall_cells = 0, moved_elsewhere = 0;
+    for (std::size_t i = 0; i < full.size(); ++i) {
+        EXPECT_EQ(same[i], full[i]) << "cell " << i << ": wall_cfl = cfl changed the step";
+        if (walled[i]) {
+            ++wall_cells;
+            EXPECT_LE((half[i] - 0.5 * full[i]).norm(), 1e-12 * (1.0 + full[i].norm()))
+                << "wall cell " << i;
+        } else {
+            EXPECT_EQ(half[i], full[i]) << "cell " << i << " has no wall";
+            moved_elsewhere += full[i].norm() > 0.0 ? 1 : 0;
+        }
+    }
+    EXPECT_GT(wall_cells, 100u);
+    EXPECT_GT(moved_elsewhere, 100u) << "the step moved no cell away from the walls";
 }
 
 } // namespace
