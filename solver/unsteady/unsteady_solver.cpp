@@ -468,12 +468,13 @@ InnerIteration DualTimeRun<Dim>::iterate_in_pseudo_time(double t1, const MotionS
     for (int cycle = 1; cycle <= m_case.time.inner_cycles; ++cycle) {
         const Conserved<Dim>& norms = iteration.cycle();
         if (const std::optional<CycleFailure>& failure = iteration.failure())
-            throw NumericalFailure(
-                fmt::format("step {}, inner cycle {}: non-finite solution in {}{}", m_step + 1,
-                            cycle, cell_location(session.fine(), failure->cell),
-                            m_writing ? fmt::format("; the state after step {} is in {}", m_step,
-                                                    m_restart_path.string())
-                                      : std::string()));
+            throw NumericalFailure(fmt::format(
+                "step {}, inner cycle {}: {} in {}{}", m_step + 1, cycle,
+                failure->non_finite_cell >= 0 ? "non-finite solution" : "residual overflow",
+                cell_location(session.fine(), failure->cell),
+                m_writing ? fmt::format("; the state after step {} is in {}", m_step,
+                                        m_restart_path.string())
+                          : std::string()));
         sr.inner_cycles = cycle;
         sr.orders = iteration.orders();
         m_tables->add_inner_cycle(m_step + 1, cycle, norms);

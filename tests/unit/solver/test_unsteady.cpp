@@ -1,6 +1,7 @@
 // Verification of the dual-time solver: the BDF formulas, the geometric conservation law of
 // rigidly moving domains (uniform flow stays uniform to round-off while the mesh rolls or
 // pitches), temporal order on a convected isentropic vortex, restarts.
+#include "common/cli/program.hpp"
 #include "common/core/error.hpp"
 #include "mesher/build_mesh.hpp"
 #include "solver/loads/loads.hpp"
@@ -14,7 +15,9 @@
 #include "tests/support/validation_table.hpp"
 #include "tests/unit/solver/solver_case.hpp"
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <tbb/task_arena.h>
 
 #include <iostream>
 
@@ -322,6 +325,36 @@ TEST(DualTime, ResumingFromARestartReproducesTheUninterruptedRunBitwise) {
     UnsteadyOptions<2> wrong = second;
     wrong.mesh_id = 42;
     EXPECT_THROW(solve_unsteady<2>(c, mesh, wrong, nullptr), InputError);
+}
+
+/// A dual-time run that blows up (the pitching circle at a pseudo-time CFL of 60, no positivity
+/// floor) stops in one line naming the step, the inner cycle, what failed and the cell, and keeps
+/// the last finished step's restart.
+TEST(DualTime, ADivergingStepStopsNamingStepCycleAndCellAfterSavingTheLastGoodStep) {
+    const test::FpeTrapsOff traps_off; // the run is meant to overflow
+    Case c = pitching_circle_case("circle-diverge",
+                                  "steps_per_cycle = 36\nsteps = 3\ninner_cycles = 300\n"
+                                  "inner_residual_drop = 12.0\n[solver]\ncfl = 60.0\n"
+                                  "positivity_floor = 0.0\n");
+    const CartesianMesh<2> mesh = test::mesh_of<2>(c);
+    UnsteadyOptions<2> options;
+    options.output_folder = test::scratch_dir("unsteady_diverge");
+    std::string message;
+    tbb::task_arena one_thread(1); // the traps are per thread (as the steady divergence test)
+    one_thread.execute([&] {
+        try {
+            solve_unsteady<2>(c, mesh, options, nullptr);
+            ADD_FAILURE() << "a CFL of 60 must diverge";
+        } catch (const NumericalFailure& e) {
+            message = e.what();
+        }
+    });
+    EXPECT_THAT(message, testing::ContainsRegex(
+                             "step [0-9]+, inner cycle [0-9]+: (non-finite solution|residual "
+                             "overflow) in cell [0-9]+ at \\(.*; the state after step [0-9]+ is "
+                             "in .*restart.cwr"));
+    EXPECT_TRUE(std::filesystem::exists(options.output_folder / "restart.cwr"));
+    std::cout << "diverging dual-time run: " << message << "\n";
 }
 
 /// time.inner_loads_window ends a step once its loads have settled. From the freestream the
