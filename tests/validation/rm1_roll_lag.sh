@@ -47,37 +47,38 @@ case $mesh_size in
         "$top/cases/rm1-roll/case.toml" | write_if_changed "$work/base.toml"
     grep -q "^max_level = 7" "$work/base.toml" && grep -q "azimuthal_segments = 48" "$work/base.toml" ||
       { echo "case edits failed: $work/base.toml" >&2; exit 1; } ;;
+  # The finer meshes resolve the canards' trailing edges in thin cut cells that stall the
+  # smoother at its default CFL (docs/solver.md, "Cut cells and the CFL number"): wall_cfl = 2.
   0.3m) # as benchmarks/unsteady_rm1.sh's 0.3m
     sed -e 's/^max_level = 10 /max_level = 9  /' -e 's/^max_level = 12\b/max_level = 11/' \
         -e 's/^cell_size = 0.125/cell_size = 0.25/' -e '/^vtk_every/d' -e '/^restart_every/d' \
+        -e 's/^\[time\]/[solver]\nwall_cfl = 2.0\n\n[time]/' \
         "$top/cases/rm1-roll/case.toml" | write_if_changed "$work/base.toml"
     grep -q "^max_level = 9 " "$work/base.toml" && grep -q "^cell_size = 0.25" "$work/base.toml" &&
       ! grep -q "^max_level = 12" "$work/base.toml" ||
       { echo "case edits failed: $work/base.toml" >&2; exit 1; } ;;
   1m)
-    sed -e '/^vtk_every/d' -e '/^restart_every/d' "$top/cases/rm1-roll/case.toml" |
+    sed -e '/^vtk_every/d' -e '/^restart_every/d' -e 's/^\[time\]/[solver]\nwall_cfl = 2.0\n\n[time]/' \
+      "$top/cases/rm1-roll/case.toml" |
       write_if_changed "$work/base.toml" ;;
   *) echo "MESH=$mesh_size: coarse, 0.3m or 1m" >&2; exit 2 ;;
 esac
+[ "$mesh_size" = coarse ] || grep -q "^wall_cfl = 2.0" "$work/base.toml" ||
+  { echo "no wall_cfl in $work/base.toml" >&2; exit 1; }
 grep -q "^fixed_deg = 15.0" "$work/base.toml" || { echo "no fixed_deg = 15.0 in $work/base.toml" >&2; exit 1; }
 mesh=$work/mesh.cwm
 if [ ! -f "$mesh" ] || [ "$work/base.toml" -nt "$mesh" ] || [ "$build/bin/mesher" -nt "$mesh" ]; then
   "$build/bin/mesher" -q "$work/base.toml" -o "$mesh"
 fi
 
-# run NAME FREQUENCY_HZ STEPS_PER_REVOLUTION STEPS INNER_CYCLES DROP [deep|settled]: the rolling
-# solve; "deep": each step runs to the drop (no settled-loads window, no predictor); "settled":
-# no predictor, and a step ends at the drop or once every load coefficient spans at most 1e-5
-# over 5 cycles; else with the case's window and predictor.
+# run NAME FREQUENCY_HZ STEPS_PER_REVOLUTION STEPS INNER_CYCLES DROP [deep]: the rolling solve;
+# with "deep" each step runs to the drop (no settled-loads window, no predictor), else with the
+# case's window and predictor.
 run() {
-  local dir=$work/$1 edits=()
-  case ${7:-} in
-    deep) edits=(-e '/^inner_loads_\|^predictor/d') ;;
-    settled) edits=(-e '/^predictor/d' -e 's/^inner_loads_window = .*/inner_loads_window = 5/'
-                    -e 's/^inner_loads_tolerance = .*/inner_loads_tolerance = 1e-5/') ;;
-  esac
+  local dir=$work/$1 deep=()
+  [ "${7:-}" = deep ] && deep=(-e '/^inner_loads_\|^predictor/d')
   mkdir -p "$dir"
-  sed "${edits[@]}" -e "s/^frequency_hz = .*/frequency_hz = $2/" \
+  sed "${deep[@]}" -e "s/^frequency_hz = .*/frequency_hz = $2/" \
       -e "s/^steps_per_revolution = .*/steps_per_revolution = $3/" \
       -e "s/^revolutions = .*/steps = $4/" \
       -e "s/^inner_cycles = .*/inner_cycles = $5\ninner_residual_drop = $6/" \
@@ -98,11 +99,7 @@ run() {
     "$dir/out/steps.csv"
 }
 
-# The statics: 4 orders a step on the coarse mesh; on the finer ones the residual stalls near 2
-# orders (docs/unsteady.md, Known limitations: the canards' trailing edges at 15 deg) while the
-# loads settle, so each step ends once they do (within 1e-5 over 5 cycles).
-if [ "$mesh_size" = coarse ]; then run static 0.00875 72 72 300 4 deep
-else run static 0.00875 72 72 150 4 settled; fi
+run static 0.00875 72 72 300 4 deep
 for deg in "${degs[@]}"; do
   n=$(awk -v d="$deg" 'BEGIN { printf "%d", 360 / d + 0.5 }')
   run "dynamic_$deg" 8.75 "$n" "$n" 50 3
