@@ -2,8 +2,8 @@
 # RM-1 rolling at 8.75 Hz with the canards fixed at 15 deg (M 1.6, alpha 3: the method paper's
 # Fig. 9): the dynamic C_N and C_Y against sequential-static ones, their shift in roll angle and
 # the peak ratio, for the total and for the body, the canards and the tails.
-#   - Sequential static: the same case rolled 1000 times slower (0.00875 Hz), 5 deg a step over
-#     a revolution (both canards deflect the same way, so rolled by 180 deg their control
+#   - Sequential static: the same case rolled 1000 times slower (0.00875 Hz), 5 deg a step (10
+#     on the finer meshes) over a revolution (both canards deflect the same way, so rolled by 180 deg their control
 #     reverses: the loads repeat every 360 deg), each step converged 4 orders:
 #     at that rate every step is a steady solution at its roll angle (the quasi-steady check
 #     of tests/validation/agard_ct5_quasi_steady.sh, here in 3D).
@@ -99,7 +99,10 @@ run() {
     "$dir/out/steps.csv"
 }
 
-run static 0.00875 72 72 300 4 deep
+# The statics: every 5 deg to 4 orders on the coarse mesh; on the finer ones (some 50 inner
+# cycles a step to 4 orders at 0.40M cells) every 10 deg to 3 orders.
+if [ "$mesh_size" = coarse ]; then run static 0.00875 72 72 300 4 deep
+else run static 0.00875 36 36 200 3 deep; fi
 for deg in "${degs[@]}"; do
   n=$(awk -v d="$deg" 'BEGIN { printf "%d", 360 / d + 0.5 }')
   run "dynamic_$deg" 8.75 "$n" "$n" 50 3
