@@ -2,11 +2,11 @@
 # RM-1 rolling at 8.75 Hz with the canards fixed at 15 deg (M 1.6, alpha 3: the method paper's
 # Fig. 9): the dynamic C_N and C_Y against sequential-static ones, their shift in roll angle and
 # the peak ratio, for the total and for the body, the canards and the tails.
-#   - Sequential static: the same case rolled 1000 times slower (0.00875 Hz), 5 deg a step (10
-#     on the finer meshes) over a revolution (both canards deflect the same way, so rolled by 180 deg their control
-#     reverses: the loads repeat every 360 deg), each step converged 4 orders:
-#     at that rate every step is a steady solution at its roll angle (the quasi-steady check
-#     of tests/validation/agard_ct5_quasi_steady.sh, here in 3D).
+#   - Sequential static: the same case rolled 1000 times slower (0.00875 Hz) over a revolution
+#     (both canards deflect the same way, so rolled by 180 deg their control reverses: the loads
+#     repeat every 360 deg), 5 deg a step converged 4 orders (the finer meshes: 10 deg, 3
+#     orders); at that rate every step is a steady solution at its roll angle (the quasi-steady
+#     check of tests/validation/agard_ct5_quasi_steady.sh, here in 3D).
 #   - Dynamic: 8.75 Hz at DEG degrees of roll a step (default 2; the paper: 2, 1 and 0.58), one
 #     revolution from the freestream; the second half (the flow travels some 36 body lengths a
 #     revolution, so the start is long gone) is compared.
@@ -16,7 +16,8 @@
 # Writes BUILD/validation/rm1_roll_lag[_MESH].csv and .png.
 # MESH (environment, default coarse): coarse, the mesh of cases/rm1-dither-coarse (52k cells,
 # body cells 1/4 D, canards 1/16 D); 0.3m, cases/rm1-roll with every max_level one lower and its
-# vortex box's cells doubled (0.3M cells); 1m, cases/rm1-roll as it is (1.0M cells).
+# vortex box's cells doubled (0.40M control volumes); 1m, cases/rm1-roll as it is (1.0M cells).
+# The finer meshes run with [solver] wall_cfl = 2.
 # With --check (the slow ctest) fails unless, at the last DEG:
 #   - the tails' C_N lags the static one by 5 to 11 deg: the roll while the canards' wake
 #     travels the 15.75 D from their trailing edge (x = 3.5 D) to the tails' mid-chord
@@ -25,8 +26,8 @@
 #   - the total C_N shift is 3 to 10 deg in size and its range within 10% of the static one
 #     (the paper: about 6 deg, peaks close to static).
 #   [CARTWHEEL_BUILD_DIR=DIR] [MESH=coarse|0.3m|1m] tests/validation/rm1_roll_lag.sh [--check] [DEG ...]
-# Coarse: about 4 min for the statics and 5 to 20 min a dynamic run (2 to 0.58 deg) on 2 cores;
-# 0.3m about 6 times that.
+# On 2 cores: coarse, 2 min for the statics and 4 min a dynamic run (2, 1 or 0.58 deg); 0.3m,
+# 23 min for the statics and 23 min a 1-deg run.
 set -euo pipefail
 top=$(cd "$(dirname "$0")/../.." && pwd)
 build=${CARTWHEEL_BUILD_DIR:-$top/build}
