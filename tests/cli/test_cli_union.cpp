@@ -7,9 +7,12 @@
 
 #include <cstdlib>
 #include <fstream>
+#include <iterator>
 #include <regex>
 #include <sstream>
 #include <sys/wait.h>
+#include <utility>
+#include <vector>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -25,10 +28,13 @@ struct Outcome {
     std::string err;
 };
 
-Outcome run_mesher(const std::string& args, const fs::path& dir) {
+/// The mesher with `args`, in the environment `env` ("NAME=value ...", prefixed to the command).
+Outcome run_mesher(const std::string& args, const fs::path& dir, const std::string& env = "") {
     const fs::path err = dir / "stderr.txt";
-    const std::string command =
-        test::program("mesher").string() + " " + args + " >/dev/null 2>" + err.string();
+    std::string command;
+    if (!env.empty()) command.append("env ").append(env).append(" ");
+    command.append(test::program("mesher").string()).append(" ").append(args);
+    command.append(" >/dev/null 2>").append(err.string());
     const int raw = std::system(command.c_str());
     Outcome r;
     r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
@@ -59,4 +65,82 @@ TEST(CliUnion, UncantedXTailMissileMeshesAndItsCellsClose) {
     const CartesianMesh<3> m = read_mesh<3>(mesh);
     EXPECT_GT(m.wall_count(), 1000u);
     EXPECT_LT(test::worst_closure(m), 1e-12);
+}
+
+// The union's output does not depend on where the heap puts things (CGAL's corefinement breaks
+// ties by address; mesher/surface/union_3d.cpp puts its output in a canonical order) nor on the
+// thread count: the mesh files are the same bytes under four glibc heap layouts and with 1 or 2
+// threads, for the "x"-tail missile (3D) and an airfoil with an overlapping flap at 30 deg (2D,
+// CGAL's Polygon_set_2).
+TEST(CliUnion, UnionMeshesAreTheSameBytesUnderAnyHeapLayoutOrThreadCount) {
+    const fs::path dir = test::scratch_dir("cli_union_heap_layouts");
+    const fs::path flap = dir / "flap.toml";
+    std::ofstream(flap) << R"([case]
+name = "flap_heap_layouts"
+dimension = 2
+[geometry]
+max_level = 9
+[[geometry.part]]
+shape = "naca4"
+name = "main"
+digits = "2412"
+pitch = 5.0
+pitch_axis = 1.0
+points_per_side = 129
+[[geometry.part]]
+shape = "naca4"
+name = "flap"
+digits = "0012"
+chord = 0.3
+leading_edge = [0.9, -0.01]
+pitch = 30.0
+pitch_axis = 0.0
+points_per_side = 129
+[domain]
+lo = [-4.0, -4.0]
+hi = [4.0, 4.0]
+root_cells = [1, 1]
+[freestream]
+mach = 0.5
+[reference]
+length = 1.0
+moment_centre = [0.0, 0.0]
+)";
+    // (GLIBC_TUNABLES, threads): the default heap on 1 and 2 threads, three other layouts on 1.
+    const std::vector<std::pair<std::string, std::string>> runs = {
+        {"", "1"},
+        {"", "2"},
+        {"glibc.malloc.mmap_threshold=4096", "1"},
+        {"glibc.malloc.top_pad=1048576:glibc.malloc.perturb=85", "1"},
+        {"glibc.malloc.arena_max=1:glibc.malloc.tcache_count=0", "1"}};
+    auto bytes = [](const fs::path& p) {
+        std::ifstream in(p, std::ios::binary);
+        return std::string(std::istreambuf_iterator<char>(in), {});
+    };
+    for (const fs::path& c : {flap, test::test_data_dir() / "cli/missile_x_tails.toml"}) {
+        SCOPED_TRACE(c.filename().string());
+        std::string first;
+        std::size_t k = 0;
+        for (const auto& [layout, threads] : runs) {
+            std::string mesh = (dir / "m").string();
+            mesh += std::to_string(k++);
+            mesh += ".cwm";
+            std::string args = c.string();
+            args += " -q --threads ";
+            args += threads;
+            args += " -o ";
+            args += mesh;
+            std::string env = "GLIBC_TUNABLES=";
+            env += layout;
+            const Outcome r = run_mesher(args, dir, env);
+            ASSERT_EQ(r.status, 0) << layout << ": " << r.err;
+            const std::string b = bytes(mesh);
+            ASSERT_GT(b.size(), 1000u);
+            if (first.empty())
+                first = b;
+            else
+                EXPECT_TRUE(b == first)
+                    << "heap layout '" << layout << "', " << threads << " threads: another mesh";
+        }
+    }
 }
