@@ -13,6 +13,7 @@
 #include <fstream>
 #include <map>
 #include <sstream>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <thread>
 #include <unistd.h>
@@ -36,6 +37,9 @@ Shell sh(const std::string& command) {
 }
 
 pid_t start_group(const std::string& command) {
+    // Children orphaned by a signal to their group come to this process, not to init (which in
+    // a container may never reap them), so wait_until_group_gone can reap them.
+    ::prctl(PR_SET_CHILD_SUBREAPER, 1);
     const pid_t pid = ::fork();
     if (pid == 0) {
         ::setpgid(0, 0);
@@ -51,11 +55,13 @@ bool wait_until_group_gone(pid_t group, double seconds) {
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
     int status = 0;
     ::waitpid(group, &status, 0); // the leader, our child
-    while (::kill(-group, 0) == 0) {
+    while (true) {
+        // Reap the group's orphans (ours as the subreaper): a zombie still counts for kill().
+        while (::waitpid(-group, &status, WNOHANG) > 0) continue;
+        if (::kill(-group, 0) != 0) return true;
         if (std::chrono::steady_clock::now() > deadline) return false;
         std::this_thread::sleep_for(std::chrono::milliseconds(20));
     }
-    return true;
 }
 
 std::string slurp(const fs::path& p) {
