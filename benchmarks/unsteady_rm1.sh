@@ -17,6 +17,7 @@
 # SIZES: "1m 0.3m" (default), or one of them.
 set -euo pipefail
 top=$(cd "$(dirname "$0")/.." && pwd)
+. "$top/tests/validation/rm1_cases.sh"
 build=${CARTWHEEL_BUILD_DIR:-$top/build}
 mesher=$build/bin/mesher
 solver=$build/bin/solver
@@ -38,9 +39,7 @@ for size in $sizes; do
   mkdir -p "$dir"
   case $size in
     1m) cp "$top/cases/rm1-roll/case.toml" "$dir/case.toml" ;;
-    0.3m) sed -e 's/^max_level = 10 /max_level = 9  /' -e 's/^max_level = 12\b/max_level = 11/' \
-              -e 's/^cell_size = 0.125/cell_size = 0.25/' "$top/cases/rm1-roll/case.toml" > "$dir/case.toml"
-          ! grep -q "^max_level = 1[02]" "$dir/case.toml" || { echo "0.3m: a level left unlowered" >&2; exit 1; } ;;
+    0.3m) rm1_roll_one_level_lower > "$dir/case.toml" ;;
     *) echo "unknown size $size (1m or 0.3m)" >&2; exit 2 ;;
   esac
   [ "$dir/mesh.cwm" -nt "$mesher" ] && [ "$dir/mesh.cwm" -nt "$dir/case.toml" ] ||

@@ -53,3 +53,18 @@ solver_run_figures() {
           for (j = 1; j <= k; ++j) s = s (j > 1 ? "," : "") v[at[w[j]]]; print s }' "$dir/forces.csv")
   echo "$cells,$orders,$values"
 }
+
+# rm1_roll_one_level_lower: cases/rm1-roll's case text with every max_level one lower and the
+# vortex box's cells doubled (0.40M control volumes instead of 1.0M), on stdout; fails if a
+# level was left unlowered. Shared by benchmarks/unsteady_rm1.sh (0.3m) and
+# tests/validation/rm1_roll_lag.sh (MESH=0.3m).
+rm1_roll_one_level_lower() {
+  local text
+  text=$(sed -e 's/^max_level = 10 /max_level = 9  /' -e 's/^max_level = 12\b/max_level = 11/' \
+             -e 's/^cell_size = 0.125/cell_size = 0.25/' "$top/cases/rm1-roll/case.toml")
+  if grep -q "^max_level = 1[02]" <<<"$text" || ! grep -q "^cell_size = 0.25" <<<"$text"; then
+    echo "rm1_roll_one_level_lower: a level or the vortex box left unchanged" >&2
+    return 1
+  fi
+  printf '%s\n' "$text"
+}

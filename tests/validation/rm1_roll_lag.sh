@@ -51,13 +51,9 @@ case $mesh_size in
   # The finer meshes resolve the canards' trailing edges in thin cut cells that stall the
   # smoother at its default CFL (docs/solver.md, "Cut cells and the CFL number"): wall_cfl = 2.
   0.3m) # as benchmarks/unsteady_rm1.sh's 0.3m
-    sed -e 's/^max_level = 10 /max_level = 9  /' -e 's/^max_level = 12\b/max_level = 11/' \
-        -e 's/^cell_size = 0.125/cell_size = 0.25/' -e '/^vtk_every/d' -e '/^restart_every/d' \
-        -e 's/^\[time\]/[solver]\nwall_cfl = 2.0\n\n[time]/' \
-        "$top/cases/rm1-roll/case.toml" | write_if_changed "$work/base.toml"
-    grep -q "^max_level = 9 " "$work/base.toml" && grep -q "^cell_size = 0.25" "$work/base.toml" &&
-      ! grep -q "^max_level = 12" "$work/base.toml" ||
-      { echo "case edits failed: $work/base.toml" >&2; exit 1; } ;;
+    text=$(rm1_roll_one_level_lower)
+    sed -e '/^vtk_every/d' -e '/^restart_every/d' -e 's/^\[time\]/[solver]\nwall_cfl = 2.0\n\n[time]/' \
+      <<<"$text" | write_if_changed "$work/base.toml" ;;
   1m)
     sed -e '/^vtk_every/d' -e '/^restart_every/d' -e 's/^\[time\]/[solver]\nwall_cfl = 2.0\n\n[time]/' \
       "$top/cases/rm1-roll/case.toml" |
