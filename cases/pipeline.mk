@@ -21,6 +21,14 @@
 #                                   a rerun resumes from it (as from the last output.restart_every
 #                                   restart after a crash) when it is newer than the case file,
 #                                   the solver and the operators' summary; else it starts afresh.
+#   6. out/static/step_NNNN/        the sequential statics (`make statics`): one steady solve
+#      out/statics.csv              per static step NNNN, the airframe held where the run has it
+#                                   at that step (`solver --static-step`, by the case's
+#                                   [time.static] rules), each its own target on that step's
+#                                   mesh; statics.csv gathers their final rows (cases/
+#                                   statics-table.sh). STATIC_EVERY=K (default 1): every K-th
+#                                   step of one period of the motion (PLAN_PERIOD_STEPS);
+#                                   STATIC_STEPS="0 5 10" names the steps instead.
 #
 # Every product is one target with its true prerequisites (the case file, the surface files it
 # names, the executable that makes it, and the meshes an operator maps between), and is
@@ -58,11 +66,12 @@ threads = $(or $(THREADS),$(if $(filter 0,$(make_jobs)),1,$(shell j=$(make_jobs)
 
 PIPELINE_DIR := $(dir $(lastword $(MAKEFILE_LIST)))
 SUMMARY_SCRIPT := $(PIPELINE_DIR)pipeline-summary.sh
+STATICS_SCRIPT := $(PIPELINE_DIR)statics-table.sh
 SOLVE_SUMMARY_SCRIPT := $(PIPELINE_DIR)solve-summary.sh
 
 .DELETE_ON_ERROR:
 .SECONDEXPANSION:
-.PHONY: all plan meshes operators summary solve clean
+.PHONY: all plan meshes operators summary solve statics clean
 
 all: $(OUT)/solve.txt
 
@@ -145,6 +154,40 @@ $(OUT)/solve.txt: $(OUT)/summary.txt $(CASE) $(SOLVER) $(SOLVE_SUMMARY_SCRIPT)
 	    >$(OUT)/logs/solve.log 2>&1 || { s=$$?; tail -n 5 $(OUT)/logs/solve.log >&2; exit $$s; }
 	@sh $(SOLVE_SUMMARY_SCRIPT) $(OUT) >$(OUT)/.solve.txt.tmp && mv $(OUT)/.solve.txt.tmp $@
 	@cat $@
+
+# 6. The sequential statics. Each static step's mesh is the plan's mesh of that step (step n
+# mod PLAN_STEPS of a periodic plan); its solve writes a temporary folder, renamed when done.
+STATIC_EVERY ?= 1
+ifeq ($(origin STATIC_STEPS),undefined)
+STATIC_STEPS := $(if $(filter-out 0,$(PLAN_PERIOD_STEPS)),$(shell seq 0 $(STATIC_EVERY) $$(( $(PLAN_PERIOD_STEPS) - 1 ))))
+endif
+# "NNNN:STEM" per static step (STEM "beyond" past the end of a plan that is not periodic).
+static_pairs := $(shell echo "$(PLAN_STEP_MESH)" | awk -v steps="$(STATIC_STEPS)" -v periodic="$(PLAN_PERIODIC)" '{ \
+    n = split(steps, s, " "); for (i = 1; i <= n; i++) { \
+      p = s[i] < NF ? s[i] : periodic == "yes" ? s[i] % NF : -1; \
+      printf "%04d:%s ", s[i], p < 0 ? "beyond" : $$(p + 1) } }')
+ifneq ($(filter %:beyond,$(static_pairs)),)
+$(error static steps $(patsubst %:beyond,%,$(filter %:beyond,$(static_pairs))) are beyond the plan's $(PLAN_STEPS) steps)
+endif
+$(foreach p,$(static_pairs),$(eval STATIC_MESH.$(word 1,$(subst :, ,$(p))) := $(word 2,$(subst :, ,$(p)))))
+STATIC_DIRS := $(foreach p,$(static_pairs),$(OUT)/static/step_$(word 1,$(subst :, ,$(p))))
+STATIC_FILES := $(STATIC_DIRS:%=%/forces.csv)
+
+statics: $(OUT)/statics.csv
+
+$(STATIC_FILES): $(OUT)/static/step_%/forces.csv: $$(OUT)/meshes/$$(STATIC_MESH.$$*).cwm $(CASE) $(SOLVER)
+	@mkdir -p $(OUT)/static $(OUT)/logs
+	@rm -rf $(OUT)/static/.step_$*.tmp
+	@$(SOLVER) --threads $(threads) $(CASE) --plan $(OUT)/steps.mk --static-step $$(expr $* + 0) \
+	    --vtk surface -o $(OUT)/static/.step_$*.tmp >$(OUT)/logs/static_$*.log 2>&1 || { \
+	    s=$$?; tail -n 5 $(OUT)/logs/static_$*.log >&2; exit $$s; }
+	@rm -rf $(OUT)/static/step_$* && mv $(OUT)/static/.step_$*.tmp $(OUT)/static/step_$*
+	@echo "[$$(ls $(OUT)/static | grep -c '^step_')/$(words $(STATIC_FILES))] statics: step $* ($$(sed -n 's/.*static step [0-9]*: \(phi [^,]*, delta [^,]*\),.*/\1/p' $(OUT)/logs/static_$*.log); $$(sed -n 's/.*steady: \([0-9]* cycles, residual down [0-9.]* orders\).*/\1/p' $(OUT)/logs/static_$*.log))"
+
+$(OUT)/statics.csv: $(STATIC_FILES) $(STATICS_SCRIPT)
+	@[ -n "$(STATIC_FILES)" ] || { echo "statics: no static step (the motion has no period in whole steps: give STATIC_STEPS)" >&2; exit 1; }
+	@sh $(STATICS_SCRIPT) $(STATIC_DIRS) >$(OUT)/.statics.csv.tmp && mv $(OUT)/.statics.csv.tmp $@
+	@echo "statics: $@ ($(words $(STATIC_FILES)) steps)"
 
 $(MESHER) $(REMAP) $(SOLVER):
 	@echo "$@ is missing: build first (./setup.sh or cmake --build build)" >&2; exit 1

@@ -44,6 +44,27 @@ std::optional<std::int64_t> relative_period_steps(const Case& c) {
     return period;
 }
 
+/// The period, in time steps, of the whole motion: the lcm of the roll's revolution, the canard
+/// schedule's period and the pitch cycle; 0 if nothing moves or one is not whole in steps.
+std::int64_t motion_period_steps(const Case& c) {
+    if (!c.time.dt_s) return 0;
+    std::vector<double> periods_s;
+    if (c.motion.roll) periods_s.push_back(c.motion.roll->period_s());
+    if (c.motion.canards && c.motion.canards->mode != CanardSettings::Mode::fixed) {
+        const CanardMotion& m = c.motion.canards->motion;
+        periods_s.push_back(m.profile().period_deg() / std::abs(m.roll().roll_rate_deg_s()));
+    }
+    if (c.motion.pitching) periods_s.push_back(c.motion.pitching->motion.period_s());
+    if (periods_s.empty()) return 0;
+    std::int64_t period = 1;
+    for (double p : periods_s) {
+        const std::optional<std::int64_t> n = whole_steps(p, *c.time.dt_s);
+        if (!n) return 0;
+        period = std::lcm(period, *n);
+    }
+    return period;
+}
+
 /// Items joined by spaces, `per_line` to a line, continued with backslashes.
 std::string make_list(const std::vector<std::string>& items, std::size_t per_line = 8) {
     std::string s;
@@ -78,6 +99,7 @@ StepPlan make_step_plan(const Case& c) {
 
     std::int64_t count = 1;
     if (!steady) {
+        plan.motion_period_steps = motion_period_steps(c);
         const std::optional<std::int64_t> period = relative_period_steps(c);
         if (period && *period <= plan.run_steps) {
             count = *period;
@@ -167,6 +189,7 @@ void write_step_makefile(const std::filesystem::path& path, const StepPlan& plan
     s += fmt::format("PLAN_STEPS := {}\n", plan.steps.size());
     s += fmt::format("PLAN_RUN_STEPS := {}\n", plan.run_steps);
     s += fmt::format("PLAN_PERIODIC := {}\n", plan.periodic ? "yes" : "no");
+    s += fmt::format("PLAN_PERIOD_STEPS := {}\n", plan.motion_period_steps);
     s += fmt::format("PLAN_PAIRS := {}\n", plan.pair_operator.size());
     s += fmt::format("PLAN_UNIQUE_MESHES := {}\n", meshes.size());
     s += fmt::format("PLAN_OPERATOR_COUNT := {}\n", operators.size());

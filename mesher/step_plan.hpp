@@ -47,8 +47,12 @@ struct PlannedOperator {
 struct StepPlan {
     std::string case_name;
     int dimension = 3;
-    std::int64_t run_steps = 0;          ///< time.steps of the case (0 when steady)
-    bool periodic = false;               ///< the plan is one period and wraps around
+    std::int64_t run_steps = 0; ///< time.steps of the case (0 when steady)
+    bool periodic = false;      ///< the plan is one period and wraps around
+    /// The whole motion's period in steps (roll revolution, canard schedule, pitch cycle: their
+    /// lcm), 0 if nothing moves or one is not whole in steps: the default sweep of the sequential
+    /// statics (cases/pipeline.mk).
+    std::int64_t motion_period_steps = 0;
     std::vector<StepPlacement> steps;    ///< steps 0..steps.size()-1 of the plan
     std::vector<std::int64_t> step_mesh; ///< per step: index of its unique mesh
     std::vector<std::int64_t> mesh_step; ///< per unique mesh: its representative step

@@ -11,7 +11,7 @@
 #   output/           forces.csv, history, VTK, restart files
 #   adaptation/       refinement sensor and the marks it writes for the mesher
 #   session/          what a solve on one mesh sets up: flow levels, multigrid, loads
-#   steady/           the steady driver
+#   steady/           the steady driver; the sequential-static problem of an unsteady case
 #   unsteady/         the dual-time driver: BDF terms, the case's motion per time level
 cartwheel_stage(NAME solver
   SOURCES
@@ -34,6 +34,7 @@ cartwheel_stage(NAME solver
     session/flow_session.cpp
     session/pseudo_time_iteration.cpp
     settings.cpp
+    steady/sequential_static.cpp
     steady/steady_solver.cpp
     unsteady/case_motion.cpp
     unsteady/dual_time_tables.cpp

@@ -4,7 +4,9 @@
 #include "common/cli/stop_signals.hpp"
 #include "common/core/error.hpp"
 #include "solver/solver_inputs.hpp"
+#include "solver/steady/sequential_static.hpp"
 #include "solver/steady/steady_solver.hpp"
+#include "solver/unsteady/premeshed_plan.hpp"
 #include "solver/unsteady/unsteady_solver.hpp"
 
 #include <spdlog/spdlog.h>
@@ -85,6 +87,60 @@ int run_unsteady(SolverInputs& inputs, const std::string& output_dir,
                                              restart_file, multigrid_levels, steps);
 }
 
+/// Runs the steady solve of `c` on the mesh of `inputs` and logs its end: the loads, the files,
+/// and a warning if the residual did not fall as far as asked. The exit status (128 + signal if
+/// stopped).
+int run_steady(const Case& c, SolverInputs& inputs, const SteadyOptions& options) {
+    const SteadyReport report = inputs.mesh3
+                                    ? solve_steady<3>(c, std::move(*inputs.mesh3), options)
+                                    : solve_steady<2>(c, std::move(*inputs.mesh2), options);
+    std::vector<std::string> loads;
+    for (std::size_t i = 0; i < report.coefficients.size(); ++i)
+        loads.push_back(
+            fmt::format("{} {:.5f}", report.coefficient_names[i], report.coefficients[i]));
+    spdlog::info("loads: {}", fmt::join(loads, ", "));
+    spdlog::info("wrote forces.csv, history.csv and restart.cwr in {}",
+                 options.output_folder.string());
+    if (report.interrupted) {
+        spdlog::warn("interrupted by {} after cycle {}; to go on: --restart {}",
+                     StopSignals::signal_name(), report.cycles,
+                     (options.output_folder / "restart.cwr").string());
+        return 128 + StopSignals::signal_number();
+    }
+    if (report.density_residual.empty())
+        // Evaluated at the restart's state, after the last cycle's coarse-grid correction,
+        // where a run's history monitors the residual before it: the two differ (RM-1 pass
+        // 4 of the adaptation: 5.80 orders here, 6.02 in the run's last row).
+        spdlog::info("no cycle run: the loads and files are those of the restart's state, "
+                     "after its {} cycles, its residual (evaluated at that state) {:.2f} "
+                     "orders down",
+                     report.cycles, report.orders);
+    else if (!report.converged && !report.loads_settled)
+        spdlog::warn("the residual fell {:.2f} orders, not the {} asked for, in {} cycles",
+                     report.orders, c.time.residual_drop, report.cycles);
+    return exit_ok;
+}
+
+/// The inputs of a sequential-static solve at step `step`: with a plan, the step's own mesh;
+/// else `mesh_file`, refused for a case whose components move relative to the mesh (one mesh
+/// cannot hold them where every step has them).
+SolverInputs static_step_inputs(const std::string& case_file, const std::string& mesh_file,
+                                const std::string& plan_file, std::int64_t step) {
+    if (plan_file.empty()) {
+        SolverInputs inputs = validate_solver_inputs(case_file, mesh_file);
+        if (premeshed(inputs.c))
+            throw InputError(inputs.c.info.file.string() +
+                             ": its components move relative to the mesh, so the static solve "
+                             "at a step needs that step's mesh: give --plan out/steps.mk instead "
+                             "of --mesh");
+        return inputs;
+    }
+    const PremeshedPlan plan = read_premeshed_plan(plan_file);
+    const std::filesystem::path mesh = plan.mesh_path(plan.mesh_of(step));
+    spdlog::info("static step {}: mesh {} of the plan", step, mesh.string());
+    return validate_solver_inputs(case_file, mesh);
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
@@ -115,6 +171,18 @@ int main(int argc, char** argv) {
                      "Step plan of a premeshed case (out/steps.mk of `mesher plan`): the run "
                      "streams the step meshes and operators beside it")
         ->check(CLI::ExistingFile);
+    std::int64_t static_step = -1;
+    app.add_option("--static-step", static_step,
+                   "Sequential-static solve of an unsteady case at this step: the airframe held "
+                   "where the run has it at t = step dt (roll, canards, pitch), solved steady by "
+                   "the case's [time.static] rules; loads reported as the dynamic run's "
+                   "(with --plan: the step's own mesh)")
+        ->check(CLI::NonNegativeNumber);
+    std::string vtk = "case";
+    app.add_option("--vtk", vtk,
+                   "VTK snapshots to write: case (as output.vtk_volume and vtk_surface say), "
+                   "all, surface or none")
+        ->check(CLI::IsMember({"case", "all", "surface", "none"}));
     app.add_option("--restart", restart_file, "Resume from this restart file")
         ->check(CLI::ExistingFile);
     app.add_option("-o,--output", output_dir, "Output folder (default: the case's output.folder)");
@@ -158,19 +226,51 @@ int main(int argc, char** argv) {
                  "cores, not captured shocks");
     add_common_options(app, common);
     return run_program("solver", app, argc, argv, common, [&]() -> int {
-        if (!plan_file.empty())
+        const bool unsteady_run =
+            static_step < 0 &&
+            (!plan_file.empty() || load_case(case_file).time.mode == TimeSettings::Mode::unsteady);
+        if (vtk != "case" && unsteady_run)
+            throw InputError("--vtk is for steady and static-step runs (an unsteady run writes "
+                             "the case's output.vtk_every snapshots)");
+        if (!plan_file.empty() && static_step < 0)
             return run_premeshed(case_file, plan_file, output_dir, restart_file, multigrid_levels,
                                  steps);
-        SolverInputs inputs = validate_solver_inputs(case_file, mesh_file);
+        SolverInputs inputs = static_step >= 0
+                                  ? static_step_inputs(case_file, mesh_file, plan_file, static_step)
+                                  : validate_solver_inputs(case_file, mesh_file);
         spdlog::info("inputs valid: case '{}' ({}D), mesh {}", inputs.c.info.name,
-                     inputs.c.info.dimension, mesh_file);
-        if (inputs.c.time.mode == TimeSettings::Mode::unsteady)
+                     inputs.c.info.dimension, inputs.mesh_file.string());
+        std::optional<StaticPoint> point;
+        if (static_step >= 0) {
+            if (app.count("--steps") > 0)
+                throw InputError("--steps is for unsteady runs; a static-step run takes --cycles");
+            const std::vector<Component>& components =
+                inputs.mesh3 ? inputs.mesh3->components : inputs.mesh2->components;
+            point = inputs.mesh3 ? static_point_of<3>(inputs.c, components, static_step)
+                                 : static_point_of<2>(inputs.c, components, static_step);
+            const Freestream& f = point->steady.freestream;
+            spdlog::info("static step {}: phi {:.6g} deg, delta {:.6g} deg, incidence {:.6g} deg; "
+                         "the freestream in the mesh axes at alpha {:.6g}, beta {:.6g} deg",
+                         static_step, point->held.phi_deg, point->held.delta_deg,
+                         point->held.incidence_deg, f.alpha_deg, f.beta_deg);
+        } else if (inputs.c.time.mode == TimeSettings::Mode::unsteady) {
             return run_unsteady(inputs, output_dir, restart_file, multigrid_levels, steps, app);
+        }
         if (app.count("--steps") > 0)
             throw InputError("--steps is for unsteady runs; a steady run takes --cycles");
+        Case& c = point ? point->steady : inputs.c;
+        if (vtk != "case") {
+            c.output.vtk_volume = vtk == "all";
+            c.output.vtk_surface = vtk != "none";
+        }
         SteadyOptions options;
+        if (point) options.held = point->held;
+        // A static step's files default to their own folder, beside (not over) the dynamic
+        // run's.
         options.output_folder =
-            output_dir.empty() ? inputs.c.output.folder : std::filesystem::path(output_dir);
+            !output_dir.empty() ? std::filesystem::path(output_dir)
+            : point ? c.output.folder / "static" / fmt::format("step_{:04d}", static_step)
+                    : c.output.folder;
         if (!restart_file.empty()) options.restart_from = restart_file;
         options.max_cycles = cycles;
         options.multigrid_levels = multigrid_levels;
@@ -178,7 +278,7 @@ int main(int argc, char** argv) {
         options.stop_requested = [] { return StopSignals::requested(); };
         if (!marks_file.empty()) {
             marks.output = marks_file;
-            const int dim = inputs.c.info.dimension;
+            const int dim = c.info.dimension;
             if (!marks_box.empty()) {
                 if (marks_box.size() != static_cast<std::size_t>(2 * dim))
                     throw InputError(fmt::format("--mark-box takes {} numbers in {}D, not {}",
@@ -202,33 +302,6 @@ int main(int argc, char** argv) {
                    marks.rotation_dominated_only) {
             throw InputError("the --mark-* options need --refine-marks FILE");
         }
-        const SteadyReport report =
-            inputs.mesh3 ? solve_steady<3>(inputs.c, std::move(*inputs.mesh3), options)
-                         : solve_steady<2>(inputs.c, std::move(*inputs.mesh2), options);
-        std::vector<std::string> loads;
-        for (std::size_t i = 0; i < report.coefficients.size(); ++i)
-            loads.push_back(
-                fmt::format("{} {:.5f}", report.coefficient_names[i], report.coefficients[i]));
-        spdlog::info("loads: {}", fmt::join(loads, ", "));
-        spdlog::info("wrote forces.csv, history.csv and restart.cwr in {}",
-                     options.output_folder.string());
-        if (report.interrupted) {
-            spdlog::warn("interrupted by {} after cycle {}; to go on: --restart {}",
-                         StopSignals::signal_name(), report.cycles,
-                         (options.output_folder / "restart.cwr").string());
-            return 128 + StopSignals::signal_number();
-        }
-        if (report.density_residual.empty())
-            // Evaluated at the restart's state, after the last cycle's coarse-grid correction,
-            // where a run's history monitors the residual before it: the two differ (RM-1 pass
-            // 4 of the adaptation: 5.80 orders here, 6.02 in the run's last row).
-            spdlog::info("no cycle run: the loads and files are those of the restart's state, "
-                         "after its {} cycles, its residual (evaluated at that state) {:.2f} "
-                         "orders down",
-                         report.cycles, report.orders);
-        else if (!report.converged && !report.loads_settled)
-            spdlog::warn("the residual fell {:.2f} orders, not the {} asked for, in {} cycles",
-                         report.orders, inputs.c.time.residual_drop, report.cycles);
-        return exit_ok;
+        return run_steady(c, inputs, options);
     });
 }

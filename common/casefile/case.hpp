@@ -193,6 +193,18 @@ struct TimeSettings {
     int loads_window = 0;
     double loads_tolerance = 1e-4;
     // unsteady
+    /// [time.static]: the stopping rules of the case's sequential-static solves (`solver
+    /// --static-step`: the airframe held where a step has it, solved steady), with the keys and
+    /// defaults of a steady case's cycles, residual_drop, divergence_orders, loads_window and
+    /// loads_tolerance.
+    struct StaticSolve {
+        int cycles = 2000;
+        double residual_drop = 6.0;
+        double divergence_orders = 8.0;
+        int loads_window = 0;
+        double loads_tolerance = 1e-4;
+    };
+    StaticSolve static_solve;
     Scheme scheme = Scheme::bdf2;
     double dt_nd = 0.0;               ///< physical time step, units of reference.length / V_inf
     std::optional<double> dt_s;       ///< the same in seconds (when the time scale is known)

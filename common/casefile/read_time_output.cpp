@@ -28,6 +28,19 @@ std::string_view one_of(TomlTable& t, std::initializer_list<std::string_view> ke
     return found;
 }
 
+/// The steady stopping rules (a steady [time], or an unsteady case's [time.static]).
+TimeSettings::StaticSolve read_steady_stopping(TomlTable& t) {
+    TimeSettings::StaticSolve s;
+    s.cycles = static_cast<int>(t.integer_or("cycles", 2000, Range::between(1, 1e7)));
+    s.residual_drop = t.number_or("residual_drop", 6.0, Range{0.0, 16.0, true, false});
+    s.divergence_orders = t.number_or("divergence_orders", 8.0, Range{0.0, 300.0, true, false});
+    if (t.has("loads_tolerance") && !t.has("loads_window"))
+        t.fail("loads_tolerance", "needs loads_window (the cycles the loads must settle over)");
+    s.loads_window = static_cast<int>(t.integer_or("loads_window", 0, Range::between(2, 1e6)));
+    s.loads_tolerance = t.number_or("loads_tolerance", 1e-4, Range{0.0, 1.0, true, false});
+    return s;
+}
+
 void read_unsteady(TomlTable& t, TimeSettings& s, const MotionSettings& motion,
                    const std::optional<TimeScale>& scale, const std::string& scale_hint) {
     reject(t, {"cycles", "residual_drop", "divergence_orders", "loads_window", "loads_tolerance"},
@@ -90,6 +103,10 @@ void read_unsteady(TomlTable& t, TimeSettings& s, const MotionSettings& motion,
                         : TimeSettings::AfterRemap::bdf2;
     s.periodic_tolerance = t.number_or("periodic_tolerance", 1e-3, Range{0.0, 1.0, true, false});
     s.stop_when_periodic = t.boolean_or("stop_when_periodic", false);
+    if (std::optional<TomlTable> statics = t.optional_table("static")) {
+        s.static_solve = read_steady_stopping(*statics);
+        statics->finish();
+    }
 }
 
 } // namespace
@@ -109,13 +126,14 @@ TimeSettings read_time(std::optional<TomlTable>& table, const MotionSettings& mo
                 "inner_loads_window", "inner_loads_tolerance", "predictor", "after_remap",
                 "periodic_tolerance", "stop_when_periodic"},
                "unsteady");
-        s.cycles = static_cast<int>(t.integer_or("cycles", 2000, Range::between(1, 1e7)));
-        s.residual_drop = t.number_or("residual_drop", 6.0, Range{0.0, 16.0, true, false});
-        s.divergence_orders = t.number_or("divergence_orders", 8.0, Range{0.0, 300.0, true, false});
-        if (t.has("loads_tolerance") && !t.has("loads_window"))
-            t.fail("loads_tolerance", "needs loads_window (the cycles the loads must settle over)");
-        s.loads_window = static_cast<int>(t.integer_or("loads_window", 0, Range::between(2, 1e6)));
-        s.loads_tolerance = t.number_or("loads_tolerance", 1e-4, Range{0.0, 1.0, true, false});
+        if (t.has("static"))
+            t.fail("static", "only with mode = \"unsteady\" (its sequential-static solves)");
+        const TimeSettings::StaticSolve stopping = read_steady_stopping(t);
+        s.cycles = stopping.cycles;
+        s.residual_drop = stopping.residual_drop;
+        s.divergence_orders = stopping.divergence_orders;
+        s.loads_window = stopping.loads_window;
+        s.loads_tolerance = stopping.loads_tolerance;
     } else {
         s.mode = TimeSettings::Mode::unsteady;
         read_unsteady(t, s, motion, scale, scale_hint);

@@ -35,6 +35,15 @@ struct ForceMoment {
     }
 };
 
+/// `l` turned into another frame: `frame` times its force and its moment (the rotation from the
+/// mesh frame to the frame the loads are reported in).
+inline ForceMoment turned(const Eigen::Matrix3d& frame, const ForceMoment& l) {
+    ForceMoment out;
+    out.force = frame * l.force;
+    out.moment = frame * l.moment;
+    return out;
+}
+
 /// Per component (mesh component order), dimensional in solver units.
 template <int Dim>
 std::vector<ForceMoment> integrate_wall_loads(const LevelResidual<Dim>& fine, double p_inf,

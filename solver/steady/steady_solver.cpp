@@ -109,11 +109,15 @@ template <int Dim> SteadyReport solve_steady_on(const Case& c, const CartesianMe
                     forces_columns(Dim, report.coefficient_names, components));
     const std::filesystem::path restart_path = options.output_folder / "restart.cwr";
 
-    const LoadReference reference = load_reference(c, c.freestream.alpha_deg);
-    const double delta_deg =
-        c.motion.canards && c.motion.canards->mode == CanardSettings::Mode::fixed
-            ? c.motion.canards->fixed_deg
-            : 0.0;
+    const HeldAttitude held = options.held.value_or(
+        HeldAttitude{Eigen::Matrix3d::Identity(), c.freestream.alpha_deg, 0.0, 0.0,
+                     c.motion.canards && c.motion.canards->mode == CanardSettings::Mode::fixed
+                         ? c.motion.canards->fixed_deg
+                         : 0.0});
+    const LoadReference reference = load_reference(c, held.incidence_deg);
+    auto coefficients_of = [&](const ForceMoment& l) {
+        return load_coefficients(Dim, turned(held.loads_frame, l), reference);
+    };
 
     std::int64_t cycle = 0;
     double reference_residual = 0.0; // of the run's first cycle (a resumed run's: its first run's)
@@ -185,7 +189,7 @@ template <int Dim> SteadyReport solve_steady_on(const Case& c, const CartesianMe
         last_good = mg.solution();
         report.density_residual.push_back(norms[0]);
         const auto [total, per_component] = loads_now();
-        const std::vector<double> coefficients = load_coefficients(Dim, total, reference);
+        const std::vector<double> coefficients = coefficients_of(total);
 
         std::vector<double> row{static_cast<double>(cycle), seconds()};
         for (int e = 0; e < Dim + 2; ++e) row.push_back(norms[e]);
@@ -194,12 +198,14 @@ template <int Dim> SteadyReport solve_steady_on(const Case& c, const CartesianMe
         row.push_back(static_cast<double>(mg.discretization(0).positivity_fallbacks()));
         history.add_row(row);
         std::vector<double> frow =
-            Dim == 3 ? std::vector<double>{static_cast<double>(cycle), 0.0, 0.0, delta_deg}
-                     : std::vector<double>{static_cast<double>(cycle), 0.0, c.freestream.alpha_deg};
+            Dim == 3
+                ? std::vector<double>{static_cast<double>(cycle), held.time, held.phi_deg,
+                                      held.delta_deg}
+                : std::vector<double>{static_cast<double>(cycle), held.time, held.incidence_deg};
         frow.insert(frow.end(), coefficients.begin(), coefficients.end());
         if (!components.empty())
             for (const auto& l : per_component) {
-                const auto cc = load_coefficients(Dim, l, reference);
+                const auto cc = coefficients_of(l);
                 frow.insert(frow.end(), cc.begin(), cc.end());
             }
         forces.add_row(frow);
@@ -262,9 +268,8 @@ template <int Dim> SteadyReport solve_steady_on(const Case& c, const CartesianMe
         report.converged = report.orders >= c.time.residual_drop;
     }
     const auto [total, per_component] = loads_now();
-    report.coefficients = load_coefficients(Dim, total, reference);
-    for (const auto& l : per_component)
-        report.component_coefficients.push_back(load_coefficients(Dim, l, reference));
+    report.coefficients = coefficients_of(total);
+    for (const auto& l : per_component) report.component_coefficients.push_back(coefficients_of(l));
     report.positivity_guards = mg.positivity_guards();
     report.rejected_corrections = mg.rejected_corrections();
     if (final_state) *final_state = mg.solution();

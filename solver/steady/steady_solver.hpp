@@ -16,6 +16,8 @@
 #include "solver/adaptation/refine_sensor.hpp"
 #include "solver/physics/gas.hpp"
 
+#include <Eigen/Core>
+
 #include <cstdint>
 #include <filesystem>
 #include <functional>
@@ -24,6 +26,18 @@
 #include <vector>
 
 namespace cartwheel {
+
+/// What a steady solve of an airframe held where an unsteady case has it at one of its steps
+/// reports (solver/steady/sequential_static.hpp): the loads turned into the frame the dual-time
+/// run reports them in, and forces.csv's attitude columns.
+struct HeldAttitude {
+    Eigen::Matrix3d loads_frame = Eigen::Matrix3d::Identity(); ///< mesh frame -> reporting frame
+    double incidence_deg = 0.0; ///< the flow's incidence on the body: the 2D wind axes of CL, CD
+    double time = 0.0;          ///< forces.csv "time": the step's (s; non-dimensional without a
+                                ///< time scale)
+    double phi_deg = 0.0;       ///< 3D: the roll angle
+    double delta_deg = 0.0;     ///< 3D: the canard deflection
+};
 
 struct SteadyOptions {
     /// Where forces.csv, history.csv, restart.cwr and the VTK files go; empty: write nothing
@@ -39,6 +53,9 @@ struct SteadyOptions {
     /// tables, snapshot and marks written) and sets SteadyReport::interrupted. The solver
     /// binds it to SIGINT and SIGTERM (common/cli/stop_signals.hpp). Empty: never.
     std::function<bool()> stop_requested;
+    /// A sequential-static solve: the loads' frame and forces.csv columns (empty: the mesh
+    /// frame, no roll, the case's fixed canard deflection).
+    std::optional<HeldAttitude> held;
 };
 
 struct SteadyReport {

@@ -34,13 +34,6 @@ double seconds_since(Clock::time_point from) {
     return std::chrono::duration<double>(Clock::now() - from).count();
 }
 
-ForceMoment turned(const Eigen::Matrix3d& frame, const ForceMoment& l) {
-    ForceMoment out;
-    out.force = frame * l.force;
-    out.moment = frame * l.moment;
-    return out;
-}
-
 /// The drawing placement of a domain turned by `r` about `pivot` (3D embedding of 2D).
 template <int Dim> PointPlacement placement_of(const Rotation<Dim>& r, const Vec<Dim>& pivot) {
     PointPlacement p;

@@ -6,8 +6,10 @@
 #include "tests/support/test_paths.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <sys/wait.h>
 
@@ -423,4 +425,77 @@ TEST(Cli, RemapRefusesTruncatedAndForeignFilesAndWritesAnOperator) {
     // identity, stored without a matrix).
     EXPECT_EQ(valid.status, 0) << valid.err;
     EXPECT_TRUE(fs::exists(op));
+}
+
+namespace {
+
+/// The last row of a forces.csv, by column name.
+std::map<std::string, double> last_forces_row(const fs::path& forces) {
+    std::ifstream in(forces);
+    std::string header, line, last;
+    std::getline(in, header);
+    while (std::getline(in, line))
+        if (!line.empty()) last = line;
+    std::map<std::string, double> row;
+    std::istringstream names(header), values(last);
+    for (std::string name, value;
+         std::getline(names, name, ',') && std::getline(values, value, ',');)
+        row[name] = std::stod(value);
+    return row;
+}
+
+} // namespace
+
+// The sequential-static solve of a rolling case at a step holds the body at the step's roll by
+// turning the freestream into the mesh axes, and reports its loads in the non-rolling frame, as
+// the dynamic run does. A body of revolution on a mesh symmetric under a quarter turn then has
+// the same loads at every quarter turn: a turn the wrong way round would give -C_N at 90 and
+// 270 deg; loads left in the mesh axes would show C_N as C_Y.
+TEST(Cli, SolverStaticStepsOfARollingBodyOfRevolutionHaveTheSameLoadsAtEveryQuarterTurn) {
+    const fs::path dir = test::scratch_dir("cli_static_step");
+    const std::string c = data("cli/rolling_body.toml");
+    const fs::path mesh = dir / "mesh.cwm";
+    ASSERT_EQ(run("mesher", c + " -o " + mesh.string(), dir).status, 0);
+    std::map<int, std::map<std::string, double>> at;
+    for (int step : {0, 1, 3}) {
+        const fs::path out = dir / ("step_" + std::to_string(step));
+        Outcome s = run("solver",
+                        c + " --mesh " + mesh.string() + " --static-step " + std::to_string(step) +
+                            " --vtk surface -o " + out.string(),
+                        dir);
+        ASSERT_EQ(s.status, 0) << s.err;
+        EXPECT_THAT(s.err, HasSubstr("converged"));
+        EXPECT_TRUE(fs::exists(out / "surface.vtp"));
+        EXPECT_FALSE(fs::exists(out / "solution.vtu"));
+        at[step] = last_forces_row(out / "forces.csv");
+    }
+    EXPECT_NEAR(at[1]["phi_deg"], 90.0, 1e-9);
+    EXPECT_NEAR(at[3]["phi_deg"], 270.0, 1e-9);
+    EXPECT_NEAR(at[1]["time"], 0.005, 1e-15); // a quarter of 1/50 s
+    const double cn = at[0]["CN"];
+    EXPECT_GT(cn, 0.1); // alpha 3 deg: a normal force, no side force
+    EXPECT_LT(std::abs(at[0]["CY"]), 1e-4);
+    for (int step : {1, 3})
+        for (const char* name : {"CA", "CN", "CY", "Cl", "Cm", "Cn"})
+            EXPECT_NEAR(at[step][name], at[0][name], 1e-5) << name << " at step " << step;
+
+    // Refused, one line each: a steady case (static already); a premeshed case on one mesh (the
+    // step's own mesh comes from --plan); --vtk on a dual-time run.
+    write_one_cell_mesh(dir / "sphere.cwm", "sphere");
+    Outcome steady = run("solver",
+                         data("cli/sphere.toml") + " --mesh " + (dir / "sphere.cwm").string() +
+                             " --static-step 1",
+                         dir);
+    expect_one_line_error(steady, "solver", 1);
+    EXPECT_THAT(steady.err, HasSubstr("steady already"));
+    write_one_cell_mesh(dir / "rm1.cwm", "rm1-schedule1-8.75Hz");
+    Outcome premeshed = run("solver",
+                            data("casefile/rm1_schedule1.toml") + " --mesh " +
+                                (dir / "rm1.cwm").string() + " --static-step 3",
+                            dir);
+    expect_one_line_error(premeshed, "solver", 1);
+    EXPECT_THAT(premeshed.err, HasSubstr("give --plan"));
+    Outcome vtk = run("solver", c + " --mesh " + mesh.string() + " --vtk none", dir);
+    expect_one_line_error(vtk, "solver", 1);
+    EXPECT_THAT(vtk.err, HasSubstr("--vtk is for steady and static-step runs"));
 }

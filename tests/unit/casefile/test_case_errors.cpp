@@ -124,6 +124,25 @@ TEST(CaseErrors, LoadsWindowBelowTwoToleranceNotPositiveOrAloneOrUnsteady) {
                  "time.loads_window", "only with mode = \"steady\"");
 }
 
+TEST(CaseErrors, TimeStaticOutOfRangeUnknownAloneOrSteady) {
+    for (const char* line : {"cycles = 0", "residual_drop = 0.0", "loads_window = 1"}) {
+        const std::string text = edited({}) + "\n[time.static]\n" + line + "\n";
+        const std::string key = std::string(line).substr(0, std::string(line).find(' '));
+        expect_names(load_error("time_static", text), line_of(text, line), "time.static." + key,
+                     "must be");
+    }
+    const std::string unknown = edited({}) + "\n[time.static]\ninner_cycles = 5\n";
+    expect_names(load_error("time_static_unknown", unknown), line_of(unknown, "inner_cycles = 5"),
+                 "time.static.inner_cycles", "unknown key");
+    const std::string alone = edited({}) + "\n[time.static]\nloads_tolerance = 1e-4\n";
+    expect_names(load_error("time_static_alone", alone), line_of(alone, "loads_tolerance"),
+                 "time.static.loads_tolerance", "needs loads_window");
+    const std::string steady = read_text(test_data_dir() / "solver" / "naca0012_m08.toml") +
+                               "\n[time.static]\ncycles = 10\n";
+    expect_names(load_error("time_static_steady", steady), line_of(steady, "[time.static]"),
+                 "time.static", "only with mode = \"unsteady\"");
+}
+
 TEST(CaseErrors, InnerLoadsWindowBelowTwoToleranceNotPositiveOrAloneOrSteady) {
     const std::string time = "[time]\n";
     for (const char* value : {"1", "0"}) {

@@ -76,6 +76,23 @@ TEST(CaseVariants, NonDimensionalTimeStep) {
     EXPECT_EQ(c.time.steps, 1084);
 }
 
+TEST(CaseVariants, SequentialStaticStoppingRules) {
+    const Case defaults = load_case(write_case("static_defaults", edited({})));
+    EXPECT_EQ(defaults.time.static_solve.cycles, 2000); // a steady case's defaults
+    EXPECT_DOUBLE_EQ(defaults.time.static_solve.residual_drop, 6.0);
+    EXPECT_EQ(defaults.time.static_solve.loads_window, 0);
+    const Case c = load_case(
+        write_case("static_rules", edited({}) + "\n[time.static]\ncycles = 300\nresidual_drop = 4\n"
+                                                "divergence_orders = 5\nloads_window = 20\n"
+                                                "loads_tolerance = 1e-5\n"));
+    EXPECT_EQ(c.time.static_solve.cycles, 300);
+    EXPECT_DOUBLE_EQ(c.time.static_solve.residual_drop, 4.0);
+    EXPECT_DOUBLE_EQ(c.time.static_solve.divergence_orders, 5.0);
+    EXPECT_EQ(c.time.static_solve.loads_window, 20);
+    EXPECT_DOUBLE_EQ(c.time.static_solve.loads_tolerance, 1e-5);
+    EXPECT_EQ(c.time.inner_cycles, defaults.time.inner_cycles); // the dual-time keys untouched
+}
+
 std::string error_of(const std::string& test, const std::string& text) {
     return test::input_error_of([&] { (void)load_case(write_case(test, text)); });
 }

@@ -131,6 +131,7 @@ TEST(StepPlan, SteadyAndRollOnlyCasesHaveOneMesh) {
     expect_consistent(steady);
     EXPECT_EQ(steady.steps.size(), 1u);
     EXPECT_EQ(steady.mesh_step.size(), 1u);
+    EXPECT_EQ(steady.motion_period_steps, 0); // nothing moves
     EXPECT_TRUE(steady.operators.empty());
     EXPECT_TRUE(steady.pair_operator.empty());
 
@@ -149,6 +150,7 @@ TEST(StepPlan, SteadyAndRollOnlyCasesHaveOneMesh) {
     EXPECT_TRUE(rolling.periodic);
     EXPECT_EQ(rolling.mesh_step.size(), 1u);
     EXPECT_EQ(rolling.pair_operator, std::vector<std::int64_t>{-1});
+    EXPECT_EQ(rolling.motion_period_steps, 360); // one mesh, but a revolution of 360 steps
 }
 
 TEST(StepPlan, ARunShorterThanThePeriodIsPlannedStepByStep) {
@@ -157,7 +159,8 @@ TEST(StepPlan, ARunShorterThanThePeriodIsPlannedStepByStep) {
     const StepPlan plan = make_step_plan(load_case(shortrun));
     expect_consistent(plan);
     EXPECT_FALSE(plan.periodic);
-    EXPECT_EQ(plan.steps.size(), 61u); // steps 0..60
+    EXPECT_EQ(plan.motion_period_steps, 360); // the motion's, not the run's
+    EXPECT_EQ(plan.steps.size(), 61u);        // steps 0..60
     EXPECT_EQ(plan.pair_operator.size(), 60u);
 }
 
@@ -166,6 +169,7 @@ TEST(StepPlan, RelativePitchingGivesAMeshPerDistinctAngle) {
     const StepPlan plan = make_step_plan(c);
     expect_consistent(plan);
     EXPECT_TRUE(plan.periodic);
+    EXPECT_EQ(plan.motion_period_steps, 72);
     ASSERT_EQ(plan.steps.size(), 72u);
     std::vector<double> angles;
     for (int n = 0; n < 72; ++n) {
@@ -190,6 +194,7 @@ TEST(StepPlan, TheMakeFragmentNamesMeshesPairsAndOperators) {
     const std::string mk = slurp(dir / "steps.mk");
     EXPECT_THAT(mk, HasSubstr("PLAN_STEPS := 360\n"));
     EXPECT_THAT(mk, HasSubstr("PLAN_PERIODIC := yes\n"));
+    EXPECT_THAT(mk, HasSubstr("PLAN_PERIOD_STEPS := 360\n"));
     EXPECT_THAT(mk, HasSubstr(fmt::format("PLAN_UNIQUE_MESHES := {}\n", plan.mesh_step.size())));
     EXPECT_THAT(mk, HasSubstr("PLAN_MESH_STEP.step_0000 := 0\n"));
     EXPECT_THAT(mk, HasSubstr("PLAN_BASE := step_0000\n"));
