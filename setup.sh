@@ -23,14 +23,16 @@ done
 
 # Every package the project needs, from Debian 12's archive. Keep in step with
 # cmake/Dependencies.cmake (the libraries); python3 and matplotlib run the validation scripts'
-# comparisons and plots (scripts/pitch-loops.py).
+# comparisons and plots (scripts/pitch-loops.py); python3-vtk9 and xvfb (with xauth, which
+# xvfb-run needs) render the study's pictures headless (scripts/study/pictures.py). Never
+# python3-paraview: in Debian 12 it conflicts with libvtk9-dev and removes it.
 packages=(
   build-essential cmake ninja-build make git pkg-config ca-certificates
   libeigen3-dev libcgal-dev libgmp-dev libmpfr-dev libboost-dev
   libembree-dev libtbb-dev libvtk9-dev
   libcli11-dev libtomlplusplus-dev libspdlog-dev libfmt-dev zlib1g-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  python3 python3-matplotlib
+  python3 python3-matplotlib python3-vtk9 xvfb xauth
 )
 
 if [ "$deps" = 1 ]; then

@@ -93,7 +93,9 @@ def main():
     static_rows = read_forces(args.static)
     header = list(static_rows[0].keys())
     static_phi = [float(r["phi_deg"]) for r in static_rows]
-    if max(static_phi) - min(static_phi) < 350:
+    # A revolution at the statics' own spacing (the last sample one spacing short of 360).
+    spacing = sorted(b - a for a, b in zip(static_phi, static_phi[1:]))[(len(static_phi) - 1) // 2]
+    if max(static_phi) - min(static_phi) + spacing < 359:
         sys.exit(f"roll-lag.py: {args.static}: the static run spans {min(static_phi):.1f} to "
                  f"{max(static_phi):.1f} deg, not a revolution")
     groups = ["total"] + [g for g in ("body", "canards", "tails")

@@ -1,6 +1,7 @@
 # Test suite. Labels (ctest -L): unit (seconds), verification (exact solutions, convergence
 # order), validation (published figures), regression (small stored references), slow (full
-# studies, not run by CI). Every test binary runs with floating-point exceptions trapped.
+# studies, not run by CI), study (the rolling-missile study's report, quick preset). Every test
+# binary runs with floating-point exceptions trapped.
 find_package(GTest CONFIG REQUIRED)
 
 set(CARTWHEEL_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH
@@ -87,3 +88,11 @@ if(CLANG_FORMAT_PROGRAM)
 else()
   message(STATUS "  clang-format not found: no style test")
 endif()
+
+# The rolling-missile study's report from its quick preset (tests/study/study_report.sh): make
+# -C cases/rolling-missile report PRESET=quick into BUILD/study/quick, then every figure a real
+# image and every table number recomputed from the CSV files (tests/study/check_report.py).
+# About 5 min on 2 cores.
+add_test(NAME study_report_quick COMMAND ${PROJECT_SOURCE_DIR}/tests/study/study_report.sh quick)
+set_tests_properties(study_report_quick PROPERTIES LABELS "validation;study" TIMEOUT 3600
+                     ENVIRONMENT CARTWHEEL_BUILD_DIR=${PROJECT_BINARY_DIR})

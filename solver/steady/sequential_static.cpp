@@ -50,6 +50,10 @@ static_point_of(const Case& unsteady, const std::vector<Component>& components, 
     d.head<Dim>() = wind;
     point_freestream_along(point.steady.freestream, d.normalized(), Dim);
     point.steady.motion = MotionSettings{};
+    // The case's snapshot and restart cadences count the dynamic run's steps, not cycles: a
+    // static solve writes its final snapshot and restart only.
+    point.steady.output.vtk_every = 0;
+    point.steady.output.restart_every = 0;
     TimeSettings& time = point.steady.time;
     const TimeSettings::StaticSolve& rules = unsteady.time.static_solve;
     time = TimeSettings{};
