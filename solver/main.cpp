@@ -226,10 +226,8 @@ int main(int argc, char** argv) {
                  "cores, not captured shocks");
     add_common_options(app, common);
     return run_program("solver", app, argc, argv, common, [&]() -> int {
-        const bool unsteady_run =
-            static_step < 0 &&
-            (!plan_file.empty() || load_case(case_file).time.mode == TimeSettings::Mode::unsteady);
-        if (vtk != "case" && unsteady_run)
+        if (vtk != "case" && static_step < 0 &&
+            (!plan_file.empty() || load_case(case_file).time.mode == TimeSettings::Mode::unsteady))
             throw InputError("--vtk is for steady and static-step runs (an unsteady run writes "
                              "the case's output.vtk_every snapshots)");
         if (!plan_file.empty() && static_step < 0)

@@ -134,8 +134,9 @@ steps_per_revolution = {steps_per_revolution}
 revolutions = {revolutions}
 inner_cycles = {p['inner_cycles']}
 inner_residual_drop = {toml_value(float(p['inner_residual_drop']))}
-inner_loads_window = 3
+inner_loads_window = 3        # a step ends once its loads settle (docs/unsteady.md)
 inner_loads_tolerance = 1e-4
+predictor = "linear"          # 2 Q^n - Q^(n-1): fewer inner cycles on RM-1 (cases/rm1-roll)
 
 [time.static]
 cycles = {p['static_cycles']}

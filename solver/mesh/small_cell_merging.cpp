@@ -9,6 +9,11 @@
 
 namespace cartwheel {
 
+namespace {
+/// Face apertures within this fraction of a small cell's widest tie with it.
+constexpr double tie_tolerance = 1e-9;
+} // namespace
+
 template <int Dim> CellMerging small_cell_merging(const CartesianMesh<Dim>& mesh,
                                                   const FlowLevel<Dim>& fine, double fraction) {
     if (!(fraction >= 0.0) || fraction >= 1.0)
@@ -28,25 +33,32 @@ template <int Dim> CellMerging small_cell_merging(const CartesianMesh<Dim>& mesh
         small[i] =
             (mesh.flags[i] & cell_cut) && mesh.volume[i] < fraction * box_volume[mesh.level[i]];
 
-    // Each small cell's host: the neighbour across its interior face of largest aperture.
-    std::vector<std::int64_t> host(n, -1);
+    // Each small cell's hosts: the neighbours across its interior faces of largest aperture,
+    // all of them where several tie (to tie_tolerance, relative): a symmetric cut (a cell on
+    // the diagonal of a symmetric body) has equal faces on two axes, and choosing one of them
+    // would break the mesh's symmetry (1.5% in C_N on a body of revolution between rolls of 0
+    // and 90 deg: docs/unsteady.md, "Sequential statics").
     std::vector<double> widest(n, 0.0);
+    for (std::size_t f = 0; f < fine.face_count(); ++f) {
+        const double a = fine.face_area[f].norm();
+        for (const std::int32_t cell : fine.face_cells[f]) {
+            const auto c = static_cast<std::size_t>(cell);
+            if (small[c]) widest[c] = std::max(widest[c], a);
+        }
+    }
+    DisjointSets sets(n);
     for (std::size_t f = 0; f < fine.face_count(); ++f) {
         const double a = fine.face_area[f].norm();
         const auto [p, q] = fine.face_cells[f];
         for (const auto& [cell, other] : {std::pair{p, q}, std::pair{q, p}}) {
             const auto c = static_cast<std::size_t>(cell);
-            if (!small[c] || !(a > widest[c])) continue;
-            widest[c] = a;
-            host[c] = other;
+            if (small[c] && widest[c] > 0.0 && a >= (1.0 - tie_tolerance) * widest[c])
+                sets.unite(cell, other);
         }
     }
-    DisjointSets sets(n);
     for (std::size_t i = 0; i < n; ++i) {
         m.small_cells += small[i] ? 1 : 0;
-        m.isolated += small[i] && host[i] < 0 ? 1 : 0;
-        if (host[i] >= 0)
-            sets.unite(static_cast<std::int32_t>(i), static_cast<std::int32_t>(host[i]));
+        m.isolated += small[i] && !(widest[i] > 0.0) ? 1 : 0;
     }
 
     const auto root_of = [&](std::size_t i) {

@@ -8,7 +8,8 @@
 /// dominates the residual norm long after the flow has converged.
 ///
 /// Rule: a cut cell with V < fraction x (its leaf box volume) joins the neighbour across its
-/// interior face of largest aperture (ties: the lower index); chains and clusters of small
+/// interior face of largest aperture (all of them where several tie, to 1e-9 relative, so
+/// that a symmetric mesh merges symmetrically); chains and clusters of small
 /// cells join into one control volume (union-find), which is a cell of the fine flow level.
 /// The merged control volume has the summed volume and the volume-weighted centroid; its
 /// faces, boundary faces and wall pieces are those of its members (faces between two members

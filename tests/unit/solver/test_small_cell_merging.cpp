@@ -10,6 +10,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <numeric>
@@ -119,6 +120,74 @@ TEST(SmallCellMerging, WedgeConvergesToThePlateauAndWritesEveryMeshCell) {
     EXPECT_NEAR(test::wedge_plateau_ratio(levels[0], q), 2.1947, 0.005 * 2.1947);
     EXPECT_TRUE(std::filesystem::exists(options.output_folder / "solution.vtu"));
     EXPECT_TRUE(std::filesystem::exists(options.output_folder / "surface.vtp"));
+}
+
+} // namespace
+} // namespace cartwheel
+
+namespace cartwheel {
+namespace {
+
+/// The index of every cell of `mesh` under the quarter turn (x, y) -> (-y, x) about the origin:
+/// the cell whose centroid is the turned centroid (to 1e-9), or -1.
+std::vector<std::int64_t> quarter_turn_images(const CartesianMesh<2>& mesh) {
+    std::map<std::pair<long long, long long>, std::int64_t> at;
+    auto key = [](double x, double y) {
+        return std::pair{std::llround(x * 1e9), std::llround(y * 1e9)};
+    };
+    for (std::size_t i = 0; i < mesh.cell_count(); ++i)
+        at[key(mesh.centroid[i][0], mesh.centroid[i][1])] = static_cast<std::int64_t>(i);
+    std::vector<std::int64_t> image(mesh.cell_count(), -1);
+    for (std::size_t i = 0; i < mesh.cell_count(); ++i)
+        if (auto it = at.find(key(-mesh.centroid[i][1], mesh.centroid[i][0])); it != at.end())
+            image[i] = it->second;
+    return image;
+}
+
+// A circle centred in a box symmetric about it: the mesh maps onto itself under a quarter turn,
+// and so must the merging, also where a small cell's widest faces tie (cells on the diagonals).
+// The former rule (the first widest face in face order) fails this: it prefers one axis.
+TEST(SmallCellMerging, ASymmetricMeshMergesSymmetricallyWhereFacesTie) {
+    const Case c = solver_case("merge_circle", R"(
+[case]
+name = "merge_circle"
+dimension = 2
+[geometry]
+max_level = 7
+[[geometry.part]]
+shape = "circle"
+centre = [0.0, 0.0]
+radius = 0.5
+segments = 256
+[domain]
+lo = [-2.0, -2.0]
+hi = [2.0, 2.0]
+root_cells = [2, 2]
+[freestream]
+mach = 0.5
+[reference]
+length = 1.0
+area = 1.0
+moment_centre = [0.0, 0.0]
+)");
+    const CartesianMesh<2> mesh = mesh_of<2>(c, 1);
+    const FlowLevel<2> raw = make_flow_levels(mesh, 1)[0];
+    const std::vector<std::int64_t> image = quarter_turn_images(mesh);
+    ASSERT_EQ(std::count(image.begin(), image.end(), -1), 0) << "the mesh is not symmetric";
+    const CellMerging m = small_cell_merging(mesh, raw, 0.3);
+    ASSERT_FALSE(m.control_volume.empty());
+    std::map<std::int32_t, std::vector<std::size_t>> members;
+    for (std::size_t i = 0; i < mesh.cell_count(); ++i) members[m.control_volume[i]].push_back(i);
+    std::size_t joined_three = 0; // a small cell between two tied hosts
+    for (const auto& [cv, cells] : members) {
+        joined_three += cells.size() >= 3 ? 1 : 0;
+        const std::int32_t turned = m.control_volume[static_cast<std::size_t>(image[cells[0]])];
+        for (std::size_t i : cells)
+            EXPECT_EQ(m.control_volume[static_cast<std::size_t>(image[i])], turned)
+                << "cell " << i << " of control volume " << cv;
+        EXPECT_EQ(members[turned].size(), cells.size()) << "control volume " << cv;
+    }
+    EXPECT_GT(joined_three, 0u) << "no tie on this mesh: the test would not see the rule";
 }
 
 } // namespace
