@@ -31,11 +31,12 @@ double RollMotion::period_s() const {
     return 1.0 / std::abs(m_frequency);
 }
 
-Mat3 RollMotion::body_to_inertial(double t) const {
+Mat3 roll_rotation(double phi_deg) {
     // Wrapping first keeps the angle small, so sin and cos stay accurate after many turns.
-    const double phi = deg_to_rad(wrap_degrees(roll_deg(t)));
-    return rotation_about(Vec3(-1.0, 0.0, 0.0), phi);
+    return rotation_about(Vec3(-1.0, 0.0, 0.0), deg_to_rad(wrap_degrees(phi_deg)));
 }
+
+Mat3 RollMotion::body_to_inertial(double t) const { return roll_rotation(roll_deg(t)); }
 
 Vec3 RollMotion::to_inertial(const Vec3& x_body, double t) const {
     return m_axis_point + body_to_inertial(t) * (x_body - m_axis_point);

@@ -11,6 +11,11 @@
 
 namespace cartwheel {
 
+/// The rotation body -> inertial at roll angle `phi_deg` (not wrapped; wrapped before the sines):
+/// a right-handed turn by phi about -x. RollMotion::body_to_inertial and a free roll's state
+/// (solver/unsteady/free_roll_coupling.hpp) both use it.
+Mat3 roll_rotation(double phi_deg);
+
 /// Rigid roll at a constant rate. Default-constructed: no roll (f = 0, phi0 = 0).
 class RollMotion {
   public:

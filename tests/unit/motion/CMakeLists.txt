@@ -9,3 +9,6 @@ cartwheel_add_test(NAME test_motion
     test_time_scale.cpp
   LABELS unit
   LIBRARIES cartwheel::motion)
+# the free roll's predictor-corrector against exact solutions (order of accuracy, stability)
+cartwheel_add_test(NAME test_free_roll SOURCES test_free_roll.cpp LABELS unit verification
+                   LIBRARIES cartwheel::motion)
