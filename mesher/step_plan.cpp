@@ -45,11 +45,12 @@ std::optional<std::int64_t> relative_period_steps(const Case& c) {
 }
 
 /// The period, in time steps, of the whole motion: the lcm of the roll's revolution, the canard
-/// schedule's period and the pitch cycle; 0 if nothing moves or one is not whole in steps.
+/// schedule's period and the pitch cycle; 0 if nothing moves or one is not whole in steps. A
+/// free roll's revolution is not known in advance: it has no period.
 std::int64_t motion_period_steps(const Case& c) {
     if (!c.time.dt_s) return 0;
     std::vector<double> periods_s;
-    if (c.motion.roll) periods_s.push_back(c.motion.roll->period_s());
+    if (c.motion.roll && !c.motion.free_roll) periods_s.push_back(c.motion.roll->period_s());
     if (c.motion.canards && c.motion.canards->mode != CanardSettings::Mode::fixed) {
         const CanardMotion& m = c.motion.canards->motion;
         periods_s.push_back(m.profile().period_deg() / std::abs(m.roll().roll_rate_deg_s()));

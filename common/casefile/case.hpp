@@ -167,10 +167,25 @@ struct PitchingSettings {
     std::vector<std::string> components; ///< relative treatment only
 };
 
+/// [motion.roll] free = true: a one-degree-of-freedom free roll. The roll rate is not
+/// prescribed but integrated in time from the rolling moment about the roll axis
+/// (common/motion/free_roll.hpp, solver/unsteady/free_roll_coupling.hpp); MotionSettings::roll
+/// then holds the roll at t = 0 (phi0_deg, the initial rate, the axis), which is also what
+/// steps_per_revolution and revolutions refer to.
+struct FreeRollSettings {
+    /// The roll inertia about the roll axis, non-dimensional: I_xx / (rho_inf L_ref^5), L_ref
+    /// the reference length (reference.length_m in metres), > 0. The roll equation in
+    /// reduced units (p* = p L_ref / V_inf, t* = t V_inf / L_ref, S* = S_ref / L_ref^2) is
+    /// dp*/dt* = C_l S* / (2 inertia_nd), with C_l about the roll axis.
+    double inertia_nd = 0.0;
+};
+
 /// [motion]: everything that moves. The roll and a domain pitching are rigid motions of the
 /// whole domain (at most one of them); canards and relative pitching move components.
 struct MotionSettings {
     std::optional<RollMotion> roll;
+    /// Present when the roll is free (roll is then present too; no pitching, canards fixed).
+    std::optional<FreeRollSettings> free_roll;
     std::optional<CanardSettings> canards;
     std::optional<PitchingSettings> pitching;
     /// True if anything depends on time (roll, pitching, scheduled or tabulated canards).

@@ -28,7 +28,17 @@ std::vector<std::string> read_components(TomlTable& t, std::string_view key,
     return names;
 }
 
-RollMotion read_roll(TomlTable& t, const TimeScale& scale) {
+/// [motion.roll]: the prescribed roll, or with free = true the roll at t = 0 and the inertia.
+RollMotion read_roll(TomlTable& t, const TimeScale& scale, std::optional<FreeRollSettings>& free) {
+    const bool is_free = t.boolean_or("free", false);
+    if (t.has("inertia_nd") && !is_free)
+        t.fail("inertia_nd", "only with free = true (a prescribed roll needs no inertia)");
+    if (is_free) {
+        if (!t.has("inertia_nd"))
+            t.fail("", "missing key 'inertia_nd' (free = true: the roll inertia "
+                       "I_xx / (rho_inf L_ref^5))");
+        free = FreeRollSettings{t.number("inertia_nd", Range::positive())};
+    }
     exclusive(t, "frequency_hz", "reduced_rate");
     double f = 0.0;
     if (t.has("frequency_hz"))
@@ -36,8 +46,9 @@ RollMotion read_roll(TomlTable& t, const TimeScale& scale) {
     else if (t.has("reduced_rate")) // omega D / V_inf, omega = 2 pi f
         f = scale.angular_rate(t.number("reduced_rate")) / (2.0 * std::numbers::pi);
     else
-        t.fail("", "needs frequency_hz or reduced_rate");
-    if (f == 0.0)
+        t.fail("", is_free ? "needs frequency_hz or reduced_rate (the initial rate; 0: from rest)"
+                           : "needs frequency_hz or reduced_rate");
+    if (f == 0.0 && !is_free)
         t.fail(t.has("frequency_hz") ? "frequency_hz" : "reduced_rate",
                "must not be 0 (leave out [motion.roll] for no roll)");
     const double phi0 = t.number_or("phi0_deg", 0.0, Range::between(-360.0, 360.0));
@@ -46,7 +57,7 @@ RollMotion read_roll(TomlTable& t, const TimeScale& scale) {
     return RollMotion(f, phi0, axis_point);
 }
 
-CanardSettings read_canards(TomlTable& t, const std::optional<RollMotion>& roll,
+CanardSettings read_canards(TomlTable& t, const std::optional<RollMotion>& roll, bool free_roll,
                             const MotionContext& context) {
     CanardSettings c;
     c.components = read_components(t, "components", context);
@@ -87,6 +98,9 @@ CanardSettings read_canards(TomlTable& t, const std::optional<RollMotion>& roll,
     }
     // Schedules and tables are functions of the body roll angle, met in increasing order.
     if (!roll) t.fail(mode_key, "a dither schedule or table needs [motion.roll]");
+    if (free_roll)
+        t.fail(mode_key, "a schedule or table is premeshed along a roll known in advance, which a "
+                         "free roll (motion.roll.free = true) is not: only fixed_deg");
     if (!(roll->frequency_hz() > 0.0))
         t.fail(mode_key, "needs a positive roll rate (motion.roll.frequency_hz > 0)");
     require_time_scale(t, mode_key, context);
@@ -172,7 +186,7 @@ MotionSettings read_motion(TomlTable& t, const MotionContext& context) {
         if (context.dimension == 2) t.fail("roll", "no roll in a 2D case");
         require_time_scale(t, "roll", context);
         TomlTable roll = t.table("roll");
-        m.roll = read_roll(roll, *context.time_scale);
+        m.roll = read_roll(roll, *context.time_scale, m.free_roll);
     }
     if (t.has("pitching")) {
         require_time_scale(t, "pitching", context);
@@ -181,11 +195,13 @@ MotionSettings read_motion(TomlTable& t, const MotionContext& context) {
         if (m.roll && m.pitching->treatment == PitchingSettings::Treatment::domain)
             t.fail("pitching", "the domain has one rigid motion: roll or a domain pitching, "
                                "not both");
+        if (m.free_roll)
+            t.fail("pitching", "a free roll (motion.roll.free = true) takes no pitching");
     }
     if (t.has("canards")) {
         if (context.dimension == 2) t.fail("canards", "no canards in a 2D case");
         TomlTable canards = t.table("canards");
-        m.canards = read_canards(canards, m.roll, context);
+        m.canards = read_canards(canards, m.roll, m.free_roll.has_value(), context);
     }
     t.finish();
     return m;

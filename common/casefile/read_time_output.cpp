@@ -50,8 +50,14 @@ void read_unsteady(TomlTable& t, TimeSettings& s, const MotionSettings& motion,
                    : TimeSettings::Scheme::bdf2;
     const std::string_view step_key =
         one_of(t, {"steps_per_revolution", "steps_per_cycle", "dt_s", "dt_nd"});
+    // With a free roll a revolution is that of the initial rate, which must not be 0 then.
+    auto needs_initial_rate = [&](std::string_view key) {
+        if (motion.roll && motion.roll->frequency_hz() == 0.0)
+            t.fail(key, "a free roll from rest has no revolution: give dt_s or dt_nd, and steps");
+    };
     if (step_key == "steps_per_revolution") {
         if (!motion.roll) t.fail(step_key, "needs [motion.roll]");
+        needs_initial_rate(step_key);
         const auto n = t.integer(step_key, Range::between(1, 1e7));
         s.dt_s = motion.roll->period_s() / static_cast<double>(n);
     } else if (step_key == "steps_per_cycle") {
@@ -75,6 +81,7 @@ void read_unsteady(TomlTable& t, TimeSettings& s, const MotionSettings& motion,
         double duration_s = 0.0;
         if (length_key == "revolutions") {
             if (!motion.roll) t.fail(length_key, "needs [motion.roll]");
+            needs_initial_rate(length_key);
             duration_s = t.number(length_key, Range::positive()) * motion.roll->period_s();
         } else {
             if (!motion.pitching) t.fail(length_key, "needs [motion.pitching]");
@@ -103,6 +110,8 @@ void read_unsteady(TomlTable& t, TimeSettings& s, const MotionSettings& motion,
                         : TimeSettings::AfterRemap::bdf2;
     s.periodic_tolerance = t.number_or("periodic_tolerance", 1e-3, Range{0.0, 1.0, true, false});
     s.stop_when_periodic = t.boolean_or("stop_when_periodic", false);
+    if (s.stop_when_periodic && motion.free_roll)
+        t.fail("stop_when_periodic", "a free roll has no period known in advance");
     if (std::optional<TomlTable> statics = t.optional_table("static")) {
         s.static_solve = read_steady_stopping(*statics);
         statics->finish();

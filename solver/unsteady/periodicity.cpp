@@ -14,6 +14,7 @@ namespace cartwheel {
 std::int64_t period_steps_of(const Case& c) {
     const MotionSettings& m = c.motion;
     double period_s = 0.0;
+    if (m.free_roll) return 0; // its revolution is not known in advance
     if (m.roll && m.roll->frequency_hz() != 0.0) {
         const double revolutions =
             m.canards ? m.canards->motion.profile().period_deg() / 360.0 : 1.0;

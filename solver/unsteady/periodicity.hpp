@@ -16,8 +16,8 @@
 
 namespace cartwheel {
 
-/// The case motion's period in whole physical steps, or 0 (no period, or not a whole number
-/// of steps within 1e-6).
+/// The case motion's period in whole physical steps, or 0 (no period, as a free roll's, or not
+/// a whole number of steps within 1e-6).
 std::int64_t period_steps_of(const Case& c);
 
 /// Updates `p` (whose period_steps is set) with the loads history `rows`: the total
