@@ -38,6 +38,7 @@ cartwheel_stage(NAME solver
     steady/steady_solver.cpp
     unsteady/case_motion.cpp
     unsteady/dual_time_tables.cpp
+    unsteady/free_roll_coupling.cpp
     unsteady/mesh_stream.cpp
     unsteady/periodicity.cpp
     unsteady/premeshed_plan.cpp

@@ -60,6 +60,7 @@ void write_restart(const std::filesystem::path& path, const RestartData<Dim>& da
         writer.add_array("times", times);
         writer.add_bytes("steps_csv", text_bytes(data.steps_csv));
     }
+    if (!data.free_roll.empty()) writer.add_array("free_roll", data.free_roll);
     writer.write(path);
 }
 
@@ -111,6 +112,7 @@ template <int Dim> RestartData<Dim> read_restart(const std::filesystem::path& pa
         data.time = times[0];
         data.previous_time = times[1];
         if (reader.has("steps_csv")) data.steps_csv = bytes_text(reader.bytes("steps_csv"));
+        if (reader.has("free_roll")) data.free_roll = reader.array<double>("free_roll");
     }
     return data;
 }

@@ -29,6 +29,9 @@ template <int Dim> struct RestartData {
     double time = 0.0;          ///< time of `state`
     double previous_time = 0.0; ///< time of `previous_state`
     std::string steps_csv;      ///< dual time: the per-step table so far
+    /// Dual time with a free roll: its levels n and n-1 (solver/unsteady/free_roll_coupling.hpp,
+    /// FreeRollCoupling::record); empty otherwise.
+    std::vector<double> free_roll;
 };
 
 /// Writes atomically.

@@ -35,6 +35,10 @@ static_point_of(const Case& unsteady, const std::vector<Component>& components, 
                          ": a sequential-static solve holds an unsteady case at one of its steps; "
                          "this case is steady already");
     if (step < 0) throw InputError(fmt::format("static step {}: must be >= 0", step));
+    if (unsteady.motion.free_roll)
+        throw InputError(unsteady.info.file.string() +
+                         ": a free roll's angle at a step is known only by running it "
+                         "(motion.roll.free = true): no sequential-static solve");
     const CaseMotion<Dim> motion(unsteady, components);
     // Solver time units (geometry units / a_inf): dt_nd is in reference.length / V_inf.
     const double to_nd = unsteady.freestream.mach / unsteady.reference.length;

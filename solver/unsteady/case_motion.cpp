@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 namespace cartwheel {
 
@@ -65,7 +66,8 @@ CaseMotion<Dim>::CaseMotion(const Case& c, const std::vector<Component>& compone
         mark(m.pitching->components, m_pitching);
 }
 
-template <int Dim> MotionState<Dim> CaseMotion<Dim>::at(double t, double dt) const {
+template <int Dim>
+MotionState<Dim> CaseMotion<Dim>::at(double t, double dt, const RollState* roll) const {
     const MotionSettings& m = m_case.motion;
     MotionState<Dim> s;
     s.time = t;
@@ -73,8 +75,18 @@ template <int Dim> MotionState<Dim> CaseMotion<Dim>::at(double t, double dt) con
     s.components.assign(m_canard.size(), std::nullopt);
     const double ts = t * m_seconds_per_unit;
     const double dts = dt * m_seconds_per_unit;
-    if (m.roll) {
+    if (m.roll && m.free_roll) {
+        if (!roll) throw std::logic_error("CaseMotion::at: a free roll needs the run's roll state");
+        s.roll_deg = roll->phi_deg;
+        s.roll_rate_hz = roll->rate_deg_s / 360.0;
+        const Mat3 r = roll_rotation(roll->phi_deg);
+        s.body_to_inertial = restricted<Dim>(r);
+        s.domain = rotation_of<Dim>(Vec3(-deg_to_rad(roll->rate_deg_s), 0.0, 0.0),
+                                    m.roll->axis_point(), m_seconds_per_unit);
+        s.loads_frame = r;
+    } else if (m.roll) {
         s.roll_deg = m.roll->roll_deg(ts);
+        s.roll_rate_hz = m.roll->frequency_hz();
         const Mat3 r = m.roll->body_to_inertial(ts);
         s.body_to_inertial = restricted<Dim>(r);
         s.domain =

@@ -36,9 +36,17 @@ template <int Dim> struct MotionState {
     /// through a fixed mesh, else the identity (3D rotation, for the 3D embedding of loads).
     Eigen::Matrix3d loads_frame = Eigen::Matrix3d::Identity();
     double roll_deg = 0.0;       ///< phi(t), 0 without roll
+    double roll_rate_hz = 0.0;   ///< dphi/dt in revolutions per second, 0 without roll
     double deflection_deg = 0.0; ///< canard delta(t), 0 without canards
     double pitch_deg = 0.0;      ///< pitching alpha(t), 0 without pitching
     double incidence_deg = 0.0;  ///< freestream alpha + pitching alpha(t): 2D wind axes
+};
+
+/// The roll of a free-rolling airframe at a time level: the dual-time run's state, not a
+/// function of time (solver/unsteady/free_roll_coupling.hpp).
+struct RollState {
+    double phi_deg = 0.0;    ///< roll angle, not wrapped
+    double rate_deg_s = 0.0; ///< dphi/dt
 };
 
 /// The case's motion for a mesh with components `components` (the mesh's order).
@@ -48,8 +56,10 @@ template <int Dim> class CaseMotion {
     CaseMotion(const Case& c, const std::vector<Component>& components);
     /// The motion at solver time t, reached by a step `dt` (> 0: components moving relative to
     /// the mesh take the step's mean rate, which carries their walls from their place at t - dt
-    /// to that at t; <= 0: the instantaneous rate).
-    MotionState<Dim> at(double t, double dt = 0.0) const;
+    /// to that at t; <= 0: the instantaneous rate). A free roll (motion.free_roll) takes its
+    /// angle and rate from `roll`, which it needs (std::logic_error without); a prescribed
+    /// roll ignores it.
+    MotionState<Dim> at(double t, double dt = 0.0, const RollState* roll = nullptr) const;
     /// Seconds per solver time unit (1 if the case has no time scale: nothing moves then).
     double seconds_per_unit() const { return m_seconds_per_unit; }
 

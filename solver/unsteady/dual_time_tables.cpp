@@ -8,15 +8,19 @@ namespace cartwheel {
 
 namespace {
 
-/// step, the times and the motion angles: the columns before the coefficients.
-std::vector<std::string> leading_forces_columns(int dim) {
-    return dim == 3 ? std::vector<std::string>{"step", "time", "time_nd", "phi_deg", "delta_deg"}
-                    : std::vector<std::string>{"step", "time", "time_nd", "alpha_deg"};
+/// step, the times and the motion angles (and a free roll's rate): the columns before the
+/// coefficients.
+std::vector<std::string> leading_forces_columns(int dim, bool free_roll) {
+    if (dim != 3) return {"step", "time", "time_nd", "alpha_deg"};
+    std::vector<std::string> c{"step", "time", "time_nd", "phi_deg", "delta_deg"};
+    if (free_roll) c.push_back("roll_rate_hz");
+    return c;
 }
 
 std::vector<std::string> forces_columns(int dim, const std::vector<std::string>& coefficients,
-                                        const std::vector<Component>& components, bool rolling) {
-    std::vector<std::string> c = leading_forces_columns(dim);
+                                        const std::vector<Component>& components, bool rolling,
+                                        bool free_roll) {
+    std::vector<std::string> c = leading_forces_columns(dim, free_roll);
     for (const auto& name : coefficients) c.push_back(name);
     for (const auto& component : components)
         for (const auto& name : coefficients) c.push_back(name + "_" + component.name);
@@ -41,9 +45,11 @@ const std::vector<std::string> steps_columns{
 template <int Dim>
 DualTimeTables<Dim>::DualTimeTables(const std::filesystem::path& folder,
                                     const std::vector<std::string>& coefficient_names,
-                                    const std::vector<Component>& components, bool rolling)
-    : m_coefficient_count(coefficient_names.size()),
-      m_forces(folder / "forces.csv", forces_columns(Dim, coefficient_names, components, rolling)),
+                                    const std::vector<Component>& components, bool rolling,
+                                    bool free_roll)
+    : m_coefficient_count(coefficient_names.size()), m_free_roll(free_roll),
+      m_forces(folder / "forces.csv",
+               forces_columns(Dim, coefficient_names, components, rolling, free_roll)),
       m_history(folder / "history.csv", history_columns(Dim)),
       m_steps(folder / "steps.csv", steps_columns) {}
 
@@ -61,6 +67,7 @@ template <int Dim> void DualTimeTables<Dim>::add_forces(std::int64_t step, doubl
                                                              time_nd, m.roll_deg, m.deflection_deg}
                                        : std::vector<double>{static_cast<double>(step), time_column,
                                                              time_nd, m.incidence_deg};
+    if (Dim == 3 && m_free_roll) row.push_back(m.roll_rate_hz);
     row.insert(row.end(), coefficients.total.begin(), coefficients.total.end());
     for (const auto& cc : coefficients.per_component) row.insert(row.end(), cc.begin(), cc.end());
     row.insert(row.end(), coefficients.rolling_total.begin(), coefficients.rolling_total.end());
@@ -96,7 +103,7 @@ template <int Dim> void DualTimeTables<Dim>::flush() const {
 
 template <int Dim> std::vector<std::vector<double>>
 DualTimeTables<Dim>::total_coefficients(const std::string& forces_text) const {
-    const std::size_t leading = leading_forces_columns(Dim).size();
+    const std::size_t leading = leading_forces_columns(Dim, m_free_roll).size();
     std::vector<std::vector<double>> rows;
     std::istringstream in(forces_text);
     std::string line;

@@ -4,9 +4,10 @@
 /// in its restart files:
 /// - forces.csv, one row per physical step: step, time (seconds where the case has a time
 ///   scale, else t*), t* = t V_inf / L_ref, then 3D the roll and canard angles phi_deg,
-///   delta_deg, 2D the incidence alpha_deg; the total coefficients in the reporting frame, the
-///   same per mesh component (NAME_component), and for a rolling airframe the totals in its
-///   rolling body axes (rolling_NAME);
+///   delta_deg (and with a free roll its rate roll_rate_hz, revolutions per second, positive
+///   in the roll sense), 2D the incidence alpha_deg; the total coefficients in the reporting
+///   frame, the same per mesh component (NAME_component), and for a rolling airframe the totals
+///   in its rolling body axes (rolling_NAME);
 /// - history.csv, one row per inner cycle: step, cycle and the residual norms;
 /// - steps.csv, one row per step: inner cycles, orders, wall time, and what a remap onto the
 ///   step's mesh did (solver/unsteady/unsteady_solver.hpp, RemapReport).
@@ -36,10 +37,11 @@ struct StepCoefficients {
 template <int Dim> class DualTimeTables {
   public:
     /// The tables in `folder` for the coefficients `coefficient_names`, per component of
-    /// `components`, with the rolling totals if `rolling`. Writes nothing until flushed.
+    /// `components`, with the rolling totals if `rolling` and the roll rate if `free_roll`.
+    /// Writes nothing until flushed.
     DualTimeTables(const std::filesystem::path& folder,
                    const std::vector<std::string>& coefficient_names,
-                   const std::vector<Component>& components, bool rolling);
+                   const std::vector<Component>& components, bool rolling, bool free_roll = false);
 
     /// history.csv: the residual norms of inner cycle `cycle` of step `step`.
     void add_inner_cycle(std::int64_t step, int cycle, const Conserved<Dim>& norms);
@@ -63,6 +65,7 @@ template <int Dim> class DualTimeTables {
 
   private:
     std::size_t m_coefficient_count;
+    bool m_free_roll;
     CsvTable m_forces;
     CsvTable m_history;
     CsvTable m_steps;

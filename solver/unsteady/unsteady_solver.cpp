@@ -9,6 +9,7 @@
 #include "solver/session/pseudo_time_iteration.hpp"
 #include "solver/unsteady/bdf.hpp"
 #include "solver/unsteady/dual_time_tables.hpp"
+#include "solver/unsteady/free_roll_coupling.hpp"
 #include "solver/unsteady/mesh_stream.hpp"
 #include "solver/unsteady/periodicity.hpp"
 #include "solver/unsteady/remapped_states.hpp"
@@ -122,6 +123,17 @@ template <int Dim> class DualTimeRun {
     void start_from_steady_restart();
     void resume_dual_time_restart();
     void start_from_initial_state();
+    /// A free roll's level 0: the loads of the initial state with the motion at t = 0.
+    void start_free_roll();
+    /// The motion at solver time t reached by a step dt, a free roll at `roll` (ignored
+    /// otherwise).
+    MotionState<Dim> motion_at(double t, double dt, const std::optional<RollState>& roll) const {
+        return m_stage->motion->at(t, dt, roll ? &*roll : nullptr);
+    }
+    /// A free roll's level n; none without.
+    std::optional<RollState> roll_now() const {
+        return m_free_roll ? std::optional<RollState>(m_free_roll->now()) : std::nullopt;
+    }
     /// Writes the restart of the step reached and flushes the tables (nothing if not writing).
     void save_restart();
 
@@ -184,6 +196,7 @@ template <int Dim> class DualTimeRun {
     std::unique_ptr<DualTimeTables<Dim>> m_tables;
     Primitive<Dim> m_freestream_inertial;
     std::vector<std::vector<double>> m_load_rows; ///< total coefficients of every step
+    std::optional<FreeRollCoupling> m_free_roll;  ///< motion.roll.free: the roll's levels
 };
 
 template <int Dim>
@@ -210,8 +223,10 @@ DualTimeRun<Dim>::DualTimeRun(const Case& c, const CartesianMesh<Dim>* single_me
     m_stage = m_meshes.first_stage(single_mesh, m_step);
     m_components = m_stage->mesh->components;
     m_rolling = Dim == 3 && c.motion.roll.has_value();
-    m_tables = std::make_unique<DualTimeTables<Dim>>(
-        options.output_folder, m_report.coefficient_names, m_components, m_rolling);
+    if (c.motion.free_roll) m_free_roll.emplace(c, m_stage->motion->seconds_per_unit());
+    m_tables =
+        std::make_unique<DualTimeTables<Dim>>(options.output_folder, m_report.coefficient_names,
+                                              m_components, m_rolling, m_free_roll.has_value());
     m_freestream_inertial = m_stage->session->boundary().freestream;
     m_report.periodicity.period_steps = period_steps_of(c);
 }
@@ -247,6 +262,21 @@ template <int Dim> void DualTimeRun<Dim>::start() {
         resume_dual_time_restart();
     else
         start_from_steady_restart();
+    if (m_free_roll && !m_resuming) start_free_roll();
+}
+
+template <int Dim> void DualTimeRun<Dim>::start_free_roll() {
+    // The trapezoidal rule of the first step needs the moment at t = 0: that of the initial
+    // state in the motion at t = 0 (the faces and walls moving at the initial rate).
+    set_motion(motion_at(0.0, 0.0, roll_now()));
+    Multigrid<Dim>& mg = m_stage->session->multigrid();
+    mg.solution() = m_now.q;
+    mg.evaluate_residual(0);
+    m_free_roll->start(m_stage->session->loads().first);
+    spdlog::info("free roll from phi {:.4g} deg at {:.6g} Hz, C_l about the roll axis {:.6g} "
+                 "(inertia_nd {:g})",
+                 m_free_roll->now().phi_deg, m_free_roll->now().rate_deg_s / 360.0,
+                 m_free_roll->rolling_moment_coefficient(), m_case.motion.free_roll->inertia_nd);
 }
 
 template <int Dim> void DualTimeRun<Dim>::start_from_steady_restart() {
@@ -255,7 +285,7 @@ template <int Dim> void DualTimeRun<Dim>::start_from_steady_restart() {
     // steady flow when the motion starts at zero roll and pitch).
     RestartData<Dim> r = read_restart<Dim>(*m_options.restart_from, m_case.info.name, m_stage->id,
                                            m_stage->session->fine().cell_count());
-    m_now.body_to_inertial = m_stage->motion->at(0.0).body_to_inertial;
+    m_now.body_to_inertial = motion_at(0.0, 0.0, roll_now()).body_to_inertial;
     m_now.q = std::move(r.state);
     spdlog::info("starting from the steady state of {} (after its {} cycles)",
                  m_options.restart_from->string(), r.cycle);
@@ -264,13 +294,21 @@ template <int Dim> void DualTimeRun<Dim>::start_from_steady_restart() {
 template <int Dim> void DualTimeRun<Dim>::resume_dual_time_restart() {
     RestartData<Dim> r = read_restart<Dim>(*m_options.restart_from, m_case.info.name, m_stage->id,
                                            m_stage->session->fine().cell_count());
+    const std::string file = m_options.restart_from->string();
+    if (m_free_roll.has_value() != !r.free_roll.empty())
+        throw InputError(fmt::format("{}: was written by a run {} a free roll, this case {}", file,
+                                     r.free_roll.empty() ? "without" : "with",
+                                     m_free_roll ? "has one (motion.roll.free)" : "has none"));
+    if (m_free_roll) m_free_roll->resume(r.free_roll, file);
     m_now.q = std::move(r.state);
     m_now.time = r.time;
-    m_now.body_to_inertial = m_stage->motion->at(m_now.time).body_to_inertial;
+    m_now.body_to_inertial = motion_at(m_now.time, 0.0, roll_now()).body_to_inertial;
     if (m_step > 0) {
         m_before.q = std::move(r.previous_state);
         m_before.time = r.previous_time;
-        m_before.body_to_inertial = m_stage->motion->at(m_before.time).body_to_inertial;
+        m_before.body_to_inertial =
+            motion_at(m_before.time, 0.0, m_free_roll ? m_free_roll->before() : std::nullopt)
+                .body_to_inertial;
     }
     if (!m_tables->restore(r))
         throw InputError(fmt::format("{}: its tables do not match this case's columns",
@@ -282,7 +320,7 @@ template <int Dim> void DualTimeRun<Dim>::resume_dual_time_restart() {
 template <int Dim> void DualTimeRun<Dim>::start_from_initial_state() {
     const FlowLevel<Dim>& fine = m_stage->session->fine();
     const Gas gas = m_stage->session->gas();
-    const MotionState<Dim> m0 = m_stage->motion->at(0.0);
+    const MotionState<Dim> m0 = motion_at(0.0, 0.0, roll_now());
     m_now.body_to_inertial = m0.body_to_inertial;
     m_now.q.resize(fine.cell_count());
     for (std::size_t i = 0; i < fine.cell_count(); ++i) {
@@ -305,6 +343,7 @@ template <int Dim> void DualTimeRun<Dim>::save_restart() {
     // A first step has no level before: its own state stands in (never used: BDF1 then).
     data.previous_state = m_before.present() ? m_before.q : m_now.q;
     data.previous_time = m_before.present() ? m_before.time : m_now.time;
+    if (m_free_roll) data.free_roll = m_free_roll->record();
     m_tables->store(data);
     write_restart(m_restart_path, data);
     m_tables->flush();
@@ -339,7 +378,10 @@ template <int Dim> bool DualTimeRun<Dim>::take_step(Progress& progress) {
     const auto step_start = Clock::now();
     std::optional<MeshChange<Dim>> change = remap_onto_next_mesh(step_start);
     const double t1 = m_now.time + m_dt;
-    const MotionState<Dim> m1 = m_stage->motion->at(t1, m_dt);
+    // A free roll: the motion predicted from its levels n and n-1.
+    std::optional<RollState> roll1;
+    if (m_free_roll) roll1 = m_free_roll->predict(m_dt);
+    const MotionState<Dim> m1 = motion_at(t1, m_dt, roll1);
     prepare_step(m1, change ? &change->start : nullptr);
     InnerIteration inner = iterate_in_pseudo_time(t1, m1);
     const std::vector<double> coefficients =
@@ -492,24 +534,36 @@ DualTimeRun<Dim>::record_step(InnerIteration& inner, double t1, const MotionStat
                               const RemapReport& remap, Clock::time_point step_start) {
     // The loads of Q^{n+1} (the residual evaluation refreshes the wall fluxes).
     m_stage->session->multigrid().evaluate_residual(0);
+    StepReport& sr = inner.report;
+    // A free roll: its level n+1 corrected with the moment reached, which the run carries on
+    // (the state's body axes, the tables, the snapshot); the loads stay in the frame the step
+    // was solved in (m1: the predicted angle, O(dt^3) from the corrected one).
+    MotionState<Dim> reached = m1;
+    if (m_free_roll) {
+        m_free_roll->correct(t1, m_stage->session->loads().first);
+        reached = motion_at(t1, m_dt, m_free_roll->now());
+        sr.roll_deg = reached.roll_deg;
+        sr.roll_rate_hz = reached.roll_rate_hz;
+        sr.predicted_roll_rate_hz = m_free_roll->predicted_rate_hz();
+        sr.axis_rolling_moment = m_free_roll->rolling_moment_coefficient();
+    }
     ++m_step;
     m_before = std::move(m_now);
     m_now.q = m_stage->session->multigrid().solution();
     m_now.time = t1;
-    m_now.body_to_inertial = m1.body_to_inertial;
+    m_now.body_to_inertial = reached.body_to_inertial;
 
     const StepCoefficients coefficients = step_coefficients(m1);
     const double time_column = m_case.time_scale ? t1 * m_stage->motion->seconds_per_unit()
                                                  : t1 * m_to_nd; // seconds where known
-    m_tables->add_forces(m_step, time_column, t1 * m_to_nd, m1, coefficients);
+    m_tables->add_forces(m_step, time_column, t1 * m_to_nd, reached, coefficients);
     m_report.coefficients.push_back(coefficients.total);
     update_periodicity(coefficients.total);
 
-    StepReport& sr = inner.report;
     sr.seconds = seconds_since(step_start);
     m_tables->add_step(sr, inner.positivity_guards, remap);
     m_report.step_reports.push_back(sr);
-    if (m_stage->snapshots->due(m_step)) write_snapshot(m1, false);
+    if (m_stage->snapshots->due(m_step)) write_snapshot(reached, false);
     if (m_case.output.restart_every > 0 && m_step % m_case.output.restart_every == 0)
         save_restart();
     if (m_writing && m_step % 10 == 0) m_tables->flush();
@@ -558,12 +612,16 @@ void DualTimeRun<Dim>::log_step(const StepReport& s, const std::vector<double>& 
                                 const std::optional<MeshChange<Dim>>& change) const {
     const std::vector<std::string>& names = m_report.coefficient_names;
     spdlog::info("step {:5d}/{}  t* {:.5g}  {:2d} inner cycles, {:.2f} orders{}  {} {:.5f}  {} "
-                 "{:.5f}  {:.2f} s{}",
+                 "{:.5f}{}  {:.2f} s{}",
                  s.step, m_total_steps, s.time_nd, s.inner_cycles, s.orders,
                  s.loads_settled ? " (loads settled)"
                  : s.converged   ? ""
                                  : " (cap)",
-                 names[0], coefficients[0], names[1], coefficients[1], s.seconds,
+                 names[0], coefficients[0], names[1], coefficients[1],
+                 m_free_roll ? fmt::format("  phi {:.2f} deg  p {:.5f} Hz  C_l(axis) {:.5f}",
+                                           s.roll_deg, s.roll_rate_hz, s.axis_rolling_moment)
+                             : std::string(),
+                 s.seconds,
                  change ? fmt::format(" (remap {:.2f} s)", change->report.seconds) : std::string());
 }
 
@@ -576,7 +634,7 @@ template <int Dim> void DualTimeRun<Dim>::finish(std::vector<Conserved<Dim>>* fi
     if (m_writing) {
         save_restart();
         m_stage->session->multigrid().evaluate_residual(0);
-        write_snapshot(m_stage->motion->at(m_now.time), true);
+        write_snapshot(motion_at(m_now.time, 0.0, roll_now()), true);
     }
     log_periodicity(m_report.periodicity);
     m_report.seconds = seconds_since(m_start);

@@ -28,9 +28,13 @@
 ///    coefficient of the last P steps repeats the P before within time.periodic_tolerance,
 ///    averages.csv gets the period's mean coefficients (rewritten each step from then on), and
 ///    time.stop_when_periodic ends the run there.
-/// A restart holds Q^n, Q^{n-1} and the tables, so a resumed run reproduces the uninterrupted
-/// one bit for bit at the same thread count. A NaN or Inf stops the run with NumericalFailure
-/// naming the step and the cell, after the last finished step was written as the restart.
+/// With a free roll (`[motion.roll] free = true`) the roll angle and rate are state: step 1 takes
+/// the motion predicted from the roll's levels n and n-1, step 4 corrects them with the loads
+/// reached (solver/unsteady/free_roll_coupling.hpp).
+/// A restart holds Q^n, Q^{n-1}, a free roll's levels and the tables, so a resumed run
+/// reproduces the uninterrupted one bit for bit at the same thread count. A NaN or Inf stops the
+/// run with NumericalFailure naming the step and the cell, after the last finished step was written
+/// as the restart.
 
 #include "common/casefile/case.hpp"
 #include "common/mesh/cartesian_mesh.hpp"
@@ -85,6 +89,13 @@ struct StepReport {
     bool converged = false;     ///< reached the drop or the round-off floor, or settled loads
     bool loads_settled = false; ///< ended by time.inner_loads_window
     double seconds = 0.0;       ///< wall time of the step
+    /// A free roll (motion.roll.free): the angle and the rate reached (corrected, carried on),
+    /// the rate the step's flow was solved with (predicted), both Hz, and the step's C_l about
+    /// the roll axis (positive in the roll sense); 0 otherwise.
+    double roll_deg = 0.0;
+    double roll_rate_hz = 0.0;
+    double predicted_roll_rate_hz = 0.0;
+    double axis_rolling_moment = 0.0;
 };
 
 /// The periodicity of a run's loads.

@@ -41,5 +41,9 @@ cartwheel_add_test(NAME test_adaptation SOURCES test_adaptation.cpp LABELS unit 
 # order on a convected vortex, restarts (solver/unsteady, solver/motion)
 cartwheel_add_test(NAME test_unsteady SOURCES test_unsteady.cpp LABELS verification
                    LIBRARIES cartwheel::solver cartwheel::mesher TIMEOUT 900)
+# the dual-time solver with a free roll: the heavy limit, a canted-fin spin-up (sign, units),
+# resuming bitwise (solver/unsteady/free_roll_coupling)
+cartwheel_add_test(NAME test_free_roll_solver SOURCES test_free_roll_solver.cpp LABELS verification
+                   LIBRARIES cartwheel::solver cartwheel::mesher TIMEOUT 900)
 cartwheel_add_test(NAME test_remapped_states SOURCES test_remapped_states.cpp LABELS unit
                    LIBRARIES cartwheel::solver cartwheel::mesher cartwheel::remap)
