@@ -72,6 +72,32 @@ def period_change(table, period_steps, skip_steps=0):
     return worst
 
 
+def free_roll_rate(table, revolutions):
+    """The settled rate of a free-roll run (forces.csv with phi_deg and time in seconds): the
+    mean rate (revolutions / time) over its last `revolutions` whole revolutions of roll, the
+    same over the revolution before them (is it settled?), the ripple (max - min of
+    roll_rate_hz) in the window, and the window's rows."""
+    phi, t = table["phi_deg"], table["time"]
+    end = len(phi) - 1
+
+    def first_row_after(angle):
+        return next(i for i in range(len(phi)) if phi[i] >= angle)
+
+    if phi[end] - phi[0] < 360.0 * (revolutions + 1):
+        raise ValueError(f"the free roll turned {phi[end] - phi[0]:.0f} deg: less than "
+                         f"{revolutions + 1} revolutions")
+    start = first_row_after(phi[end] - 360.0 * revolutions)
+    before = first_row_after(phi[start] - 360.0)
+
+    def rate(a, b):
+        return (phi[b] - phi[a]) / 360.0 / (t[b] - t[a])
+
+    window = {k: v[start:] for k, v in table.items()}
+    ripple = max(window["roll_rate_hz"]) - min(window["roll_rate_hz"])
+    return {"rate_hz": rate(start, end), "previous_rate_hz": rate(before, start),
+            "ripple_hz": ripple, "first_step": int(table["step"][start]), "rows": window}
+
+
 def linear_fit(x, y):
     """Least-squares y = a + b x: {slope, intercept, r2, slope_error, intercept_error} (standard
     errors from the residual variance, n - 2 degrees of freedom; nan with 2 points)."""

@@ -115,8 +115,15 @@ class Run:
         self.forces_path = os.path.join(self.folder, "solve", "forces.csv")
         self.forces = analysis.read_table(self.forces_path)
         self.steps = analysis.read_table(os.path.join(self.folder, "solve", "steps.csv"))
-        self.period = meta["steps_per_revolution"] * meta["period_revolutions"]
-        self.last = analysis.last_period(self.forces, self.period)
+        self.free_roll = meta.get("free_roll")
+        if self.free_roll:
+            # A free roll has no period in steps: its last whole revolutions of roll angle.
+            self.period = None
+            self.settled = analysis.free_roll_rate(self.forces, self.free_roll["average_revolutions"])
+            self.last = self.settled["rows"]
+        else:
+            self.period = meta["steps_per_revolution"] * meta["period_revolutions"]
+            self.last = analysis.last_period(self.forces, self.period)
         self.averages = analysis.roll_averages(self.last)
         self.statics_path = os.path.join(self.folder, "statics.csv")
         self.statics = analysis.read_table(self.statics_path) if meta["statics"] else None
@@ -128,8 +135,8 @@ class Run:
         return {"cells": self.cells, "steps": analysis.rows(s),
                 "inner_cycles": analysis.mean(s["inner_cycles"]),
                 "seconds_per_step": analysis.mean(s["wall_s"]), "wall_s": sum(s["wall_s"]),
-                "period_change": analysis.period_change(self.forces, self.period,
-                                                        skip_steps=max(1, self.period // 10))}
+                "period_change": math.nan if self.period is None else analysis.period_change(
+                    self.forces, self.period, skip_steps=max(1, self.period // 10))}
 
     def static_figures(self):
         if not self.statics:
@@ -235,8 +242,14 @@ def rate_sweep(doc, runs, report, tables, reference_time_s):
     static = next((r.static_averages for r in sweep if r.static_averages), None)
     points = [(analysis.reduced_roll_rate(r.meta["frequency_hz"], reference_time_s), r.averages,
                f"{r.meta['frequency_hz']:g} Hz") for r in sweep]
+    free = next((r for r in runs.values() if r.free_roll), None)
+    free_point = None
+    if free:
+        free_point = (analysis.reduced_roll_rate(free.settled["rate_hz"], reference_time_s),
+                      free.averages["Cl"])
     path = plots.rate_sweep(os.path.join(report, "rate_sweep.png"), points,
-                            {"Cl": fit["Cl"], "Cn": fit["Cn"]}, static_point=static)
+                            {"Cl": fit["Cl"], "Cn": fit["Cn"]}, static_point=static,
+                            free_roll=free_point)
     rows = [[f"{r.meta['frequency_hz']:g}", fmt(p), fmt(r.averages["Cl"]), fmt(r.averages["Cn"])]
             for r, (p, _, _) in zip(sweep, points)]
     doc.table(["roll rate (Hz)", "pD/(2V)", "C_l (roll-averaged)", "C_n (roll-averaged)"], rows)
@@ -247,8 +260,22 @@ def rate_sweep(doc, runs, report, tables, reference_time_s):
     doc.paragraph(f"The free-roll rate, where the fitted C_l is zero: **{fit['free_roll_hz']:.2f} Hz** "
                   f"(the paper: 10-15 Hz, from the fin cant). C_l and C_n are "
                   f"{'linear in the roll rate (R^2 > 0.99 for both)' if linear else 'not both linear within R^2 > 0.99 over the rates run'}.")
+    if free:
+        st = free.settled
+        difference = (st["rate_hz"] - fit["free_roll_hz"]) / fit["free_roll_hz"]
+        doc.table(["1-DOF free roll", "value"],
+                  [["start", f"{free.meta['frequency_hz']:g} Hz, inertia_nd {free.free_roll['inertia_nd']:g}"],
+                   ["mean rate over its last " f"{free.free_roll['average_revolutions']} revolutions", f"{st['rate_hz']:.3f} Hz"],
+                   ["the revolution before", f"{st['previous_rate_hz']:.3f} Hz"],
+                   ["rate ripple in that window (max - min)", f"{st['ripple_hz']:.3f} Hz"],
+                   ["mean C_l in that window", fmt(free.averages["Cl"])],
+                   ["the fit's zero crossing", f"{fit['free_roll_hz']:.3f} Hz"],
+                   ["difference", f"{100 * difference:+.2f}% ({'within' if abs(difference) <= 0.02 else 'outside'} 2%)"]])
+        tables["free_roll"] = {"run": free.name, "source": free.forces_path, **{k: v for k, v in st.items() if k != "rows"},
+                               "fit_zero_hz": fit["free_roll_hz"], "relative_difference": difference}
     doc.image(os.path.basename(path), "Roll-averaged C_l and C_n against the roll rate, canards "
-              "fixed at 0, with the linear fits; the square is the sequential statics' average (p = 0).")
+              "fixed at 0, with the linear fits; the square is the sequential statics' average (p = 0)"
+              f"{', the star the free-roll run' if free else ''}.")
     tables["rate_sweep"] = {"runs": [r.name for r in sweep], "frequency_hz": f,
                             "sources": [r.forces_path for r in sweep],
                             "periods": [r.period for r in sweep],

@@ -75,9 +75,15 @@ def canard_section(schedule):
 
 
 def case_text(name, title, preset_name, preset, schedule, frequency_hz, steps_per_revolution,
-              snapshots):
+              snapshots, free_roll=None):
     p = preset
     revolutions = p["revolutions"] * schedule.get("period_revolutions", 1)
+    roll = f"frequency_hz = {toml_value(float(frequency_hz))}"
+    if free_roll:
+        # A free roll: frequency_hz is the rate at t = 0, and steps_per_revolution and
+        # revolutions count revolutions of that rate.
+        revolutions = free_roll["revolutions"]
+        roll += f"\nfree = true\ninertia_nd = {toml_value(float(free_roll['inertia_nd']))}"
     snapshot_every = max(1, round(steps_per_revolution * p["snapshot_every_deg"] / 360.0))
     surface = toml_value(p["body_surface"])
     text = f"""\
@@ -124,7 +130,7 @@ cell_size = {toml_value(float(p['vortex_cell']))}
 
 {FLOW}
 [motion.roll]
-frequency_hz = {toml_value(float(frequency_hz))}
+{roll}
 
 {canard_section(schedule)}
 [time]
@@ -192,7 +198,7 @@ def expand_runs(study, preset_name):
             runs.append(dict(name=r["name"], title=r["title"], schedule=schedule,
                              frequency_hz=r["frequency_hz"], steps_per_revolution=spr,
                              statics=r.get("statics", False), snapshots=r.get("snapshots", False),
-                             roles=roles, base=r["name"]))
+                             roles=roles, base=r["name"], free_roll=r.get("free_roll")))
             continue
         steps = preset["time_step_study"]
         if spr not in steps:
@@ -202,7 +208,7 @@ def expand_runs(study, preset_name):
             runs.append(dict(name=f"{r['name']}-{n}", title=f"{r['title']}, {360.0 / n:.3g} deg a step",
                              schedule=schedule, frequency_hz=r["frequency_hz"],
                              steps_per_revolution=n, statics=r.get("statics", False) and n == spr,
-                             snapshots=False, roles=roles, base=r["name"]))
+                             snapshots=False, roles=roles, base=r["name"], free_roll=None))
     return preset, runs
 
 
@@ -219,7 +225,8 @@ def main(argv):
     changed = 0
     for r in runs:
         text = case_text(r["name"], r["title"], preset_name, preset, r["schedule"],
-                         r["frequency_hz"], r["steps_per_revolution"], r["snapshots"])
+                         r["frequency_hz"], r["steps_per_revolution"], r["snapshots"],
+                         r["free_roll"])
         changed += write_if_changed(os.path.join(out, r["name"], "case.toml"), text)
     mk = [
         f"# The runs of preset {preset_name}, written by scripts/study/write_cases.py: do not edit.",

@@ -136,6 +136,16 @@ def main(argv):
     if f"{zero_hz:.2f} Hz" not in md:
         fail(f"the free-roll rate {zero_hz:.2f} Hz is not printed")
 
+    free = tables.get("free_roll")
+    if free:  # the mean rate over whole revolutions, from phi_deg and time
+        t = table(free["source"])
+        start = int(np.argmax(t["step"] >= free["first_step"]))
+        rate = (t["phi_deg"][-1] - t["phi_deg"][start]) / 360.0 / (t["time"][-1] - t["time"][start])
+        close(free["rate_hz"], float(rate), "free-roll rate", 1e-12)
+        if f"{rate:.3f} Hz" not in md:
+            fail(f"the free-roll rate {rate:.3f} Hz is not printed")
+        close(free["relative_difference"], (rate - zero_hz) / zero_hz, "free roll against the fit", 1e-9)
+
     if failures:
         for m in failures[:20]:
             print(f"check_report: FAIL: {m}")
