@@ -182,7 +182,7 @@ $(STATIC_FILES): $(OUT)/static/step_%/forces.csv: $$(OUT)/meshes/$$(STATIC_MESH.
 	    --vtk surface -o $(OUT)/static/.step_$*.tmp >$(OUT)/logs/static_$*.log 2>&1 || { \
 	    s=$$?; tail -n 5 $(OUT)/logs/static_$*.log >&2; exit $$s; }
 	@rm -rf $(OUT)/static/step_$* && mv $(OUT)/static/.step_$*.tmp $(OUT)/static/step_$*
-	@echo "[$$(ls $(OUT)/static | grep -c '^step_')/$(words $(STATIC_FILES))] statics: step $* ($$(sed -n 's/.*static step [0-9]*: \(phi [^,]*, delta [^,]*\),.*/\1/p' $(OUT)/logs/static_$*.log); $$(sed -n 's/.*steady: \([0-9]* cycles, residual down [0-9.]* orders\).*/\1/p' $(OUT)/logs/static_$*.log))"
+	@echo "[$$(for f in $(STATIC_FILES); do [ -f $$f ] && echo; done | wc -l)/$(words $(STATIC_FILES))] statics: step $* ($$(sed -n 's/.*static step [0-9]*: \(phi [^,]*, delta [^,]*\),.*/\1/p' $(OUT)/logs/static_$*.log); $$(sed -n 's/.*steady: \([0-9]* cycles, residual down [0-9.]* orders\).*/\1/p' $(OUT)/logs/static_$*.log))"
 
 $(OUT)/statics.csv: $(STATIC_FILES) $(STATICS_SCRIPT)
 	@[ -n "$(STATIC_FILES)" ] || { echo "statics: no static step (the motion has no period in whole steps: give STATIC_STEPS)" >&2; exit 1; }
