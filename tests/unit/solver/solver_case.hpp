@@ -7,7 +7,12 @@
 #include "solver/physics/gas.hpp"
 #include "tests/support/test_paths.hpp"
 
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -187,6 +192,32 @@ inline double wedge_plateau_ratio(const FlowLevel<2>& level, const std::vector<C
         a_sum += level.wall_area[w].norm();
     }
     return a_sum > 0.0 ? p_sum / a_sum * gas.gamma : 0.0; // p_inf = 1 / gamma
+}
+
+/// The columns `names` of every row of a solver CSV table (forces.csv, steps.csv, ...).
+inline std::vector<std::vector<double>> csv_columns(const std::filesystem::path& path,
+                                                    const std::vector<std::string>& names) {
+    std::ifstream in(path);
+    std::string line;
+    std::getline(in, line);
+    std::vector<std::string> header;
+    for (std::stringstream s(line); std::getline(s, line, ',');) header.push_back(line);
+    std::vector<std::size_t> at;
+    for (const auto& name : names) {
+        const auto found = std::find(header.begin(), header.end(), name);
+        EXPECT_NE(found, header.end()) << path << " has no column " << name;
+        at.push_back(static_cast<std::size_t>(found - header.begin()));
+    }
+    std::vector<std::vector<double>> rows;
+    while (std::getline(in, line)) {
+        std::vector<double> values;
+        for (std::stringstream s(line); std::getline(s, line, ',');)
+            values.push_back(std::stod(line));
+        std::vector<double> row;
+        for (std::size_t i : at) row.push_back(values.at(i));
+        rows.push_back(row);
+    }
+    return rows;
 }
 
 } // namespace cartwheel::test

@@ -27,6 +27,8 @@
 namespace cartwheel {
 namespace {
 
+using test::csv_columns;
+
 test::ValidationTable& table() {
     static test::ValidationTable rows("test_free_roll_solver");
     return rows;
@@ -124,32 +126,6 @@ std::string header_of(const std::filesystem::path& p) {
     std::string line;
     std::getline(in, line);
     return line;
-}
-
-/// The columns `names` of every row of a CSV table.
-std::vector<std::vector<double>> csv_columns(const std::filesystem::path& path,
-                                             const std::vector<std::string>& names) {
-    std::ifstream in(path);
-    std::string line;
-    std::getline(in, line);
-    std::vector<std::string> header;
-    for (std::stringstream s(line); std::getline(s, line, ',');) header.push_back(line);
-    std::vector<std::size_t> at;
-    for (const auto& name : names) {
-        const auto found = std::find(header.begin(), header.end(), name);
-        EXPECT_NE(found, header.end()) << path << " has no column " << name;
-        at.push_back(static_cast<std::size_t>(found - header.begin()));
-    }
-    std::vector<std::vector<double>> rows;
-    while (std::getline(in, line)) {
-        std::vector<double> values;
-        for (std::stringstream s(line); std::getline(s, line, ',');)
-            values.push_back(std::stod(line));
-        std::vector<double> row;
-        for (std::size_t i : at) row.push_back(values.at(i));
-        rows.push_back(row);
-    }
-    return rows;
 }
 
 TEST(FreeRoll, AVeryHeavyAirframeRollsAsThePrescribedRoll) {

@@ -32,6 +32,7 @@
 namespace cartwheel {
 namespace {
 
+using test::csv_columns;
 using test::solver_case;
 
 test::ValidationTable& table() {
@@ -491,32 +492,6 @@ length_m = 0.1
 area = 0.7853981633974483
 moment_centre = [2.0, 0.0, 0.0]
 )" + more);
-}
-
-/// The columns `names` of every row of a solver CSV table.
-std::vector<std::vector<double>> csv_columns(const std::filesystem::path& path,
-                                             const std::vector<std::string>& names) {
-    std::ifstream in(path);
-    std::string line;
-    std::getline(in, line);
-    std::vector<std::string> header;
-    for (std::stringstream s(line); std::getline(s, line, ',');) header.push_back(line);
-    std::vector<std::size_t> at;
-    for (const auto& name : names) {
-        const auto found = std::find(header.begin(), header.end(), name);
-        EXPECT_NE(found, header.end()) << path << " has no column " << name;
-        at.push_back(static_cast<std::size_t>(found - header.begin()));
-    }
-    std::vector<std::vector<double>> rows;
-    while (std::getline(in, line)) {
-        std::vector<double> values;
-        for (std::stringstream s(line); std::getline(s, line, ',');)
-            values.push_back(std::stod(line));
-        std::vector<double> row;
-        for (std::size_t i : at) row.push_back(values.at(i));
-        rows.push_back(row);
-    }
-    return rows;
 }
 
 /// body_of_revolution_case's steady flow at `alpha_deg` (7 orders) and its loads, and the loads
