@@ -219,6 +219,25 @@ def static_against_dynamic(doc, runs, tables):
         given = [k for k in ours if paper[k] is not None]
         sentences.append(f"**{c}**: {signs}. Same sign as the paper in {len(same)} of {len(given)} cases"
                          f"{'' if len(same) == len(given) else ' (' + ', '.join(k for k in given if k not in same) + ' differ)'}.")
+    # The orderings the paper's Table 1 shows: dynamic against static C_Y (both schedules), and
+    # schedule 0 from 8.75 to 17.5 Hz (C_l falls with the roll rate, C_n grows in size).
+    s0, s1 = runs["schedule0-8.75hz"], runs["schedule1-8.75hz"]
+    p1 = PAPER_TABLE_1
+    for name, run, ps, pd in (("schedule 0", s0, p1["static, 8.75 Hz, schedule 0"], p1["dynamic, 8.75 Hz, schedule 0"]),
+                              ("schedule 1", s1, p1["static, 8.75 Hz, schedule 1"], p1["dynamic, 8.75 Hz, schedule 1"])):
+        ours = run.averages["CY"] - run.static_averages["CY"]
+        paper = pd[2] - ps[2]
+        sentences.append(f"**C_Y, dynamic minus static, {name}**: ours {ours:+.4f}, the paper's {paper:+.4f}: "
+                         f"{'the same' if ours * paper > 0 else 'the opposite'} direction.")
+    for c, word in (("Cl", "C_l"), ("Cn", "C_n")):
+        base = s0.averages[c]
+        paper = p1["dynamic, 17.5 Hz, schedule 0"][C.index(c)] - p1["dynamic, 8.75 Hz, schedule 0"][C.index(c)]
+        parts = []
+        for label, name in (("events every second revolution", "schedule0-17.5hz-every-second"),
+                            ("every revolution", "schedule0-17.5hz-every")):
+            parts.append(f"{runs[name].averages[c] - base:+.4f} ({label})")
+        sentences.append(f"**{word}, schedule 0 from 8.75 to 17.5 Hz**: ours changes by {' and '.join(parts)}, "
+                         f"the paper's by {paper:+.4f}.")
     for s in sentences:
         doc.paragraph(s)
 
