@@ -158,12 +158,17 @@ def periodic_interpolate(phi, value, at):
     return vs[-1]
 
 
-def overshoot(dynamic, static, coefficient, from_deg, to_deg):
-    """Where the canards stop abruptly: the largest difference dynamic - static of
-    `coefficient` over the dynamic rows with roll angle (mod 360) in [from_deg, to_deg], the
-    statics interpolated periodically; returns {phi_deg, difference, static, dynamic,
-    static_range} (static_range: the static coefficient's range over the revolution, the
-    scale of the difference)."""
+def overshoot(dynamic, static, coefficient, from_deg, to_deg, ramp_deg):
+    """Where the canards stop abruptly (at `from_deg`, after a ramp of `ramp_deg` of roll): how
+    far the dynamic `coefficient` goes beyond the static one in the direction the static one
+    moved over the ramp, over the dynamic rows with roll angle (mod 360) in [from_deg, to_deg],
+    the statics interpolated periodically. Returns {phi_deg, difference (dynamic - static
+    there), beyond (the largest direction x difference: > 0 an overshoot, < 0 the dynamic
+    still behind the static everywhere), direction (+1 or -1), static, dynamic, static_range
+    (the static coefficient's range over the revolution, the scale)}."""
+    before = periodic_interpolate(static["phi_deg"], static[coefficient], from_deg - ramp_deg)
+    after = periodic_interpolate(static["phi_deg"], static[coefficient], from_deg)
+    direction = 1.0 if after >= before else -1.0
     best = None
     for phi, value in zip(dynamic["phi_deg"], dynamic[coefficient]):
         a = phi % 360.0
@@ -171,10 +176,12 @@ def overshoot(dynamic, static, coefficient, from_deg, to_deg):
             continue
         s = periodic_interpolate(static["phi_deg"], static[coefficient], a)
         d = value - s
-        if best is None or abs(d) > abs(best["difference"]):
-            best = {"phi_deg": a, "difference": d, "static": s, "dynamic": value}
+        if best is None or direction * d > best["beyond"]:
+            best = {"phi_deg": a, "difference": d, "beyond": direction * d, "static": s,
+                    "dynamic": value}
     if best is None:
         raise ValueError(f"no dynamic row in [{from_deg}, {to_deg}] deg")
+    best["direction"] = direction
     best["static_range"] = max(static[coefficient]) - min(static[coefficient])
     return best
 

@@ -38,6 +38,7 @@ PAPER_TABLE_1 = {
 PAPER_TABLE_2_COMPUTED = [0.55, 0.20, -0.034, -0.48, 1.46]
 PAPER_TABLE_2_EXPERIMENT = ["0.45-0.61", "0.15-0.20", "-0.036-0.019", "-1.5-0.40", "0.93-1.5"]
 C = analysis.COEFFICIENTS
+TRAVEL_TIME_S = 1.0 / 150.0  # the canard actuator's full travel (study.toml)
 
 
 class Document:
@@ -310,13 +311,19 @@ def overshoot(doc, runs, report, tables):
         return
     stop = min(stops, key=lambda s: abs(s - 290.0))
     window = (stop - 30.0, stop + 60.0)
-    found = {c: analysis.overshoot(r.last, r.statics, c, stop, stop + 45.0) for c in ("CN", "Cm")}
+    ramp = 360.0 * r.meta["frequency_hz"] * TRAVEL_TIME_S  # a full travel, in degrees of roll
+    found = {c: analysis.overshoot(r.last, r.statics, c, stop, stop + 45.0, ramp) for c in ("CN", "Cm")}
     path = plots.overshoot(os.path.join(report, "overshoot.png"),
                            f"Schedule 0, 8.75 Hz: the canards stop at {stop:.0f} deg", r.last, r.statics, window)
-    doc.table(["coefficient", "largest dynamic - static", "at roll (deg)", "static there",
-               "static range over the revolution", "relative to the range"],
-              [[c, f"{o['difference']:+.4g}", f"{o['phi_deg']:.0f}", fmt(o["static"]),
-                fmt(o["static_range"]), f"{100 * abs(o['difference']) / o['static_range']:.1f}%"]
+    doc.paragraph(f"Over the {ramp:.0f} deg of roll before the stop the static loads move one way; "
+                  "'beyond' is how far the dynamic ones go past the static ones that way in the 45 deg "
+                  "after the stop (> 0: an overshoot; < 0: still short of them), at its largest.")
+    doc.table(["coefficient", "static moves", "beyond (largest)", "at roll (deg)",
+               "dynamic - static there", "static there", "static range over the revolution",
+               "beyond / range"],
+              [[c, "up" if o["direction"] > 0 else "down", f"{o['beyond']:+.4g}", f"{o['phi_deg']:.0f}",
+                f"{o['difference']:+.4g}", fmt(o["static"]), fmt(o["static_range"]),
+                f"{100 * o['beyond'] / o['static_range']:+.1f}%"]
                for c, o in found.items()])
     doc.image(os.path.basename(path), f"Schedule 0 at 8.75 Hz around the canards' stop at {stop:.0f} deg "
               f"(-15 deg reached): dynamic against sequential-static C_N and C_m.")
