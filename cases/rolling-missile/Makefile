@@ -65,7 +65,9 @@ $(STUDY)/report/report.md: $(SOLVES) $(STATICS) $(STUDY)/report/pictures.json \
 report: $(STUDY)/report/report.md
 
 list:
-	@for r in $(STUDY_RUNS); do echo "$$r: $(STUDY)/$$r/ $(if $(STUDY_STATIC_RUNS),)"; done
+	@for r in $(STUDY_RUNS); do \
+	    case " $(STUDY_STATIC_RUNS) " in *" $$r "*) s=", with statics every $(STUDY_STATIC_EVERY) steps";; *) s="";; esac; \
+	    echo "$$r: $(STUDY)/$$r/case.toml$$s"; done
 
 FORCE:
 
