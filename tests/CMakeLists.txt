@@ -92,7 +92,7 @@ endif()
 # The rolling-missile study's report from its quick preset (tests/study/study_report.sh): make
 # -C cases/rolling-missile report PRESET=quick into BUILD/study/quick, then every figure a real
 # image and every table number recomputed from the CSV files (tests/study/check_report.py).
-# About 5 min on 2 cores.
+# About 7 min on 2 cores.
 add_test(NAME study_report_quick COMMAND ${PROJECT_SOURCE_DIR}/tests/study/study_report.sh quick)
 set_tests_properties(study_report_quick PROPERTIES LABELS "validation;study" TIMEOUT 3600
                      ENVIRONMENT CARTWHEEL_BUILD_DIR=${PROJECT_BINARY_DIR})
