@@ -96,3 +96,6 @@ endif()
 add_test(NAME study_report_quick COMMAND ${PROJECT_SOURCE_DIR}/tests/study/study_report.sh quick)
 set_tests_properties(study_report_quick PROPERTIES LABELS "validation;study" TIMEOUT 3600
                      ENVIRONMENT CARTWHEEL_BUILD_DIR=${PROJECT_BINARY_DIR})
+# The study's analysis functions on tables with known answers (tests/study/test_analysis.py).
+add_test(NAME study_analysis COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/study/test_analysis.py)
+set_tests_properties(study_analysis PROPERTIES LABELS "unit;study" TIMEOUT 60)
