@@ -142,13 +142,8 @@ class Run:
     def static_figures(self):
         if not self.statics:
             return None
-        wall = 0.0
-        for step in self.statics["step"]:
-            h = analysis.read_table(os.path.join(self.folder, "static", f"step_{int(step):04d}",
-                                                 "history.csv"))
-            wall += h["wall_s"][-1]
         return {"solves": analysis.rows(self.statics), "cycles": analysis.mean(self.statics["cycles"]),
-                "fewest_orders": min(self.statics["orders"]), "wall_s": wall}
+                "fewest_orders": min(self.statics["orders"]), "wall_s": sum(self.statics["wall_s"])}
 
 
 def cells_of(log):

@@ -15,22 +15,24 @@ import sys
 import tomllib
 
 # RM-1 at M 1.6, alpha 3 (../shared/reference/rolling-missile.md): what no preset changes.
-FLOW = """\
+MACH = 1.6
+TEMPERATURE_K = 288.15
+D_M = 0.08613           # the body diameter D in metres
+FLOW = f"""\
 [freestream]
-mach = 1.6
+mach = {MACH}
 alpha_deg = 3.0
-temperature_k = 288.15    # sea level: a = 340.29 m/s, V_inf = 544.5 m/s
+temperature_k = {TEMPERATURE_K}    # sea level: a = 340.29 m/s, V_inf = 544.5 m/s
 
 [reference]
 length = 1.0                         # D
-length_m = 0.08613                   # D in metres: D / V_inf = 1.582e-4 s
+length_m = {D_M}                   # D in metres: D / V_inf = 1.582e-4 s
 area = 0.7853981633974483            # pi D^2 / 4
 moment_centre = [10.0, 0.0, 0.0]     # half a body length from the nose
 """
-
-# D / V_inf of FLOW: D = 0.08613 m, V = 1.6 sqrt(1.4 x 287.05 x 288.15) m/s (the reduced roll
-# rate p D / (2 V) of the damping derivatives).
-REFERENCE_TIME_S = 0.08613 / (1.6 * (1.4 * 287.05 * 288.15) ** 0.5)
+# D / V_inf of FLOW (air, gamma 1.4, R 287.05): the reduced roll rate p D / (2 V) of the
+# damping derivatives.
+REFERENCE_TIME_S = D_M / (MACH * (1.4 * 287.05 * TEMPERATURE_K) ** 0.5)
 TRAVEL_TIME_S = 1.0 / 150.0  # the actuator: -15 -> +15 deg in 6.67 ms (21 deg of roll at 8.75 Hz)
 
 
