@@ -165,10 +165,10 @@ std::vector<std::vector<std::int32_t>> intersection_groups(const std::vector<She
     return groups;
 }
 
-template <int Dim> void check_intersections(const Surface<Dim>& s, const detail::SideAdjacency& adj,
-                                            const SurfaceReport& report,
-                                            const std::vector<std::int32_t>& facet_shell,
-                                            const std::string& source) {
+template <int Dim>
+void check_intersections(const Surface<Dim>& s, const detail::SideAdjacency& adj,
+                         const SurfaceReport& report, const std::vector<std::int32_t>& facet_shell,
+                         const std::string& source, const SurfaceCheckOptions& options) {
     const auto groups = intersection_groups(report.shells, s.components.size());
     const auto pairs = detail::intersecting_pairs<Dim>(s, adj, groups);
     // Deterministic report: the forbidden pair with the lowest facet numbers.
@@ -177,6 +177,9 @@ template <int Dim> void check_intersections(const Surface<Dim>& s, const detail:
     for (const auto& pair : pairs) {
         const std::int32_t sa = facet_shell[pair.first], sb = facet_shell[pair.second];
         if (sa != sb && !share_component(report.shells[sa], report.shells[sb])) continue;
+        if (options.allow_contact_at_coincident_vertices &&
+            detail::touch_only_at_coincident_vertices<Dim>(s, pair))
+            continue;
         if (!found || pair < worst) worst = pair;
         found = true;
     }
@@ -193,8 +196,9 @@ template <int Dim> void check_intersections(const Surface<Dim>& s, const detail:
 
 } // namespace
 
-template <int Dim>
-SurfaceReport check_surface(const Surface<Dim>& surface, const std::string& source) {
+template <int Dim> SurfaceReport check_surface(const Surface<Dim>& surface,
+                                               const std::string& source,
+                                               const SurfaceCheckOptions& options) {
     detail::check_structure(surface, source);
     check_finite(surface, source);
     check_degenerate(surface, source);
@@ -223,11 +227,13 @@ SurfaceReport check_surface(const Surface<Dim>& surface, const std::string& sour
                 facets_word<Dim>(), facet_word<Dim>(), shell.facets.front() + 1,
                 Dim == 3 ? "volume" : "area", shell.volume));
     }
-    check_intersections(surface, adjacency, report, partition.facet_shell, source);
+    check_intersections(surface, adjacency, report, partition.facet_shell, source, options);
     return report;
 }
 
-template SurfaceReport check_surface(const Surface<2>&, const std::string&);
-template SurfaceReport check_surface(const Surface<3>&, const std::string&);
+template SurfaceReport check_surface(const Surface<2>&, const std::string&,
+                                     const SurfaceCheckOptions&);
+template SurfaceReport check_surface(const Surface<3>&, const std::string&,
+                                     const SurfaceCheckOptions&);
 
 } // namespace cartwheel

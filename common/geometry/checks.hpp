@@ -40,10 +40,20 @@ struct SurfaceReport {
     double total_volume = 0.0; ///< sum of the shells' volumes
 };
 
+/// What check_surface allows beyond the rules above (by default nothing).
+struct SurfaceCheckOptions {
+    /// Facets of one shell may also touch where they have vertices at the same coordinates
+    /// (distinct vertex indices), provided they meet nowhere else: the surface union of
+    /// components that touch along an edge or at a point is split there, each copy of a
+    /// contact vertex or edge bounding one fluid wedge (mesher/surface/union.hpp). Exact.
+    bool allow_contact_at_coincident_vertices = false;
+};
+
 /// Runs every check; throws InputError on the first failure. `source` names the file or
 /// recipe in messages.
-template <int Dim>
-SurfaceReport check_surface(const Surface<Dim>& surface, const std::string& source);
+template <int Dim> SurfaceReport check_surface(const Surface<Dim>& surface,
+                                               const std::string& source,
+                                               const SurfaceCheckOptions& options = {});
 
 /// What repair_surface changed, one line each (empty if nothing).
 struct RepairLog {

@@ -49,6 +49,27 @@ template <> bool has_zero_measure<2>(const Surface<2>& surface, std::int32_t fac
 }
 
 template <>
+bool touch_only_at_coincident_vertices<2>(const Surface<2>& surface, const FacetPair& pair) {
+    const auto& f = surface.facets[pair.first];
+    const auto& g = surface.facets[pair.second];
+    int shared = 0;
+    std::size_t fi = 0, gi = 0;
+    for (std::size_t i = 0; i < 2; ++i)
+        for (std::size_t j = 0; j < 2; ++j)
+            if (surface.vertices[f[i]] == surface.vertices[g[j]]) {
+                ++shared;
+                fi = i;
+                gi = j;
+            }
+    if (shared != 1) return false;
+    // As for a shared vertex v: they overlap beyond it when a, v, b fold back on one line.
+    const Point v = to_point(surface.vertices[f[fi]]);
+    const Point a = to_point(surface.vertices[f[1 - fi]]);
+    const Point b = to_point(surface.vertices[g[1 - gi]]);
+    return !(CGAL::collinear(a, v, b) && !CGAL::collinear_are_ordered_along_line(a, v, b));
+}
+
+template <>
 std::vector<FacetPair> intersecting_pairs<2>(const Surface<2>& surface, const SideAdjacency&,
                                              const std::vector<std::vector<std::int32_t>>& groups) {
     std::vector<FacetPair> pairs;

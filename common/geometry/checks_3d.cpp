@@ -6,6 +6,7 @@
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>
 #include <CGAL/Surface_mesh.h>
 
+#include <array>
 #include <iterator>
 #include <stdexcept>
 
@@ -98,6 +99,38 @@ template <> bool has_zero_measure<3>(const Surface<3>& surface, std::int32_t fac
     const auto& f = surface.facets[facet];
     return CGAL::collinear(to_point(surface.vertices[f[0]]), to_point(surface.vertices[f[1]]),
                            to_point(surface.vertices[f[2]]));
+}
+
+template <>
+bool touch_only_at_coincident_vertices<3>(const Surface<3>& surface, const FacetPair& pair) {
+    const auto& f = surface.facets[pair.first];
+    const auto& g = surface.facets[pair.second];
+    // The corners of g at the coordinates of a corner of f.
+    std::array<int, 3> match{-1, -1, -1};
+    int shared = 0;
+    for (int j = 0; j < 3; ++j)
+        for (int i = 0; i < 3; ++i)
+            if (surface.vertices[g[static_cast<std::size_t>(j)]] ==
+                surface.vertices[f[static_cast<std::size_t>(i)]]) {
+                match[static_cast<std::size_t>(j)] = i;
+                ++shared;
+                break;
+            }
+    if (shared == 0 || shared == 3) return false;
+    // The two triangles with those corners made one: CGAL's test then allows exactly the
+    // shared vertex or edge.
+    Mesh mesh;
+    std::array<Mesh::Vertex_index, 3> fv, gv;
+    for (std::size_t i = 0; i < 3; ++i) fv[i] = mesh.add_vertex(to_point(surface.vertices[f[i]]));
+    for (std::size_t j = 0; j < 3; ++j)
+        gv[j] = match[j] >= 0 ? fv[static_cast<std::size_t>(match[j])]
+                              : mesh.add_vertex(to_point(surface.vertices[g[j]]));
+    mesh.add_face(fv[0], fv[1], fv[2]);
+    // A shared edge traversed the same way by both: the test does not depend on orientation.
+    if (mesh.add_face(gv[0], gv[1], gv[2]) == Mesh::null_face() &&
+        mesh.add_face(gv[0], gv[2], gv[1]) == Mesh::null_face())
+        return false;
+    return !CGAL::Polygon_mesh_processing::does_self_intersect(mesh);
 }
 
 template <>

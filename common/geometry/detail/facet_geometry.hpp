@@ -28,8 +28,16 @@ std::vector<FacetPair> intersecting_pairs(const Surface<Dim>& surface,
                                           const SideAdjacency& adjacency,
                                           const std::vector<std::vector<std::int32_t>>& groups);
 
+/// True if facets `pair` meet only in points where each has a vertex and the two vertices
+/// have the same coordinates (the same index or not): the two facets, with such vertices made
+/// one, intersect only in the vertices and edges they then share (exact).
+template <int Dim>
+bool touch_only_at_coincident_vertices(const Surface<Dim>& surface, const FacetPair& pair);
+
 template <> bool has_zero_measure<2>(const Surface<2>& surface, std::int32_t facet);
 template <> bool has_zero_measure<3>(const Surface<3>& surface, std::int32_t facet);
+template <> bool touch_only_at_coincident_vertices<2>(const Surface<2>&, const FacetPair&);
+template <> bool touch_only_at_coincident_vertices<3>(const Surface<3>&, const FacetPair&);
 template <>
 std::vector<FacetPair> intersecting_pairs<2>(const Surface<2>&, const SideAdjacency&,
                                              const std::vector<std::vector<std::int32_t>>&);

@@ -114,5 +114,26 @@ TEST(Checks2d, OverlapRulesBetweenShells) {
     EXPECT_THAT(check_error(s), HasSubstr("they are in shells 1 and 2, which share component(s)"));
 }
 
+TEST(Checks2d, ContactAtCoincidentVerticesIsAllowedOnlyWhenAskedAndOnlyThere) {
+    // One loop passing the point (1, 1) twice through two vertices (squares touching at a
+    // corner, as the surface union leaves them).
+    Polyline s;
+    s.vertices = {{0, 0}, {1, 0}, {1, 1}, {2, 1}, {2, 2}, {1, 2}, {1, 1}, {0, 1}};
+    for (std::int32_t i = 0; i < 8; ++i) s.facets.push_back({i, (i + 1) % 8});
+    s.facet_component.assign(8, 0);
+    s.components.push_back(Component{1, "body"});
+    SurfaceCheckOptions contacts;
+    contacts.allow_contact_at_coincident_vertices = true;
+    EXPECT_THAT(check_error(s), HasSubstr("intersect"));
+    EXPECT_EQ(check_surface(s, "t", contacts).shells.size(), 1u);
+    // Folding back along one line through the coincident vertices is an intersection still.
+    Polyline fold = s;
+    fold.vertices[3] = Vec2(1, 0.5); // (1, 1) -> (1, 0.5): back along the segment (1, 0)-(1, 1)
+    fold.vertices[4] = Vec2(2, 0.5);
+    fold.vertices[5] = Vec2(2, 2);
+    EXPECT_THAT(test::input_error_of([&] { check_surface(fold, "t", contacts); }),
+                HasSubstr("intersect"));
+}
+
 } // namespace
 } // namespace cartwheel

@@ -7,6 +7,7 @@
 #include "tests/support/test_paths.hpp"
 #include "tests/unit/geometry/test_shapes.hpp"
 
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -195,6 +196,46 @@ TEST(Checks3d, ShellsTouchingAtAVertexCountAsIntersecting) {
     s.components.push_back(Component{2, "canard"});
     for (std::size_t i = 12; i < 24; ++i) s.facet_component[i] = 1;
     EXPECT_EQ(check_surface(s, "t").shells.size(), 2u);
+}
+
+TEST(Checks3d, ContactAtCoincidentVerticesIsAllowedOnlyWhenAskedAndOnlyThere) {
+    // Two cubes of one component, one shell, touching along the edge x = y = 1 through
+    // distinct vertices at the same points (as the surface union splits a contact edge).
+    const Triangulation a = test::make_cube(Vec3::Zero(), 1.0, "body");
+    const Triangulation b = test::make_cube(Vec3(1, 1, 0), 1.0, "body");
+    Triangulation s = a;
+    const auto offset = static_cast<std::int32_t>(s.vertices.size());
+    s.vertices.insert(s.vertices.end(), b.vertices.begin(), b.vertices.end());
+    for (auto f : b.facets) {
+        for (auto& v : f) v += offset;
+        s.facets.push_back(f);
+        s.facet_component.push_back(0);
+    }
+    SurfaceCheckOptions contacts;
+    contacts.allow_contact_at_coincident_vertices = true;
+    EXPECT_THAT(check_error(s), HasSubstr("intersect: they are in shells 1 and 2"));
+    EXPECT_EQ(check_surface(s, "t", contacts).shells.size(), 2u);
+    // A contact at a point that is a vertex of only one of them is an intersection still:
+    // move b half a unit along the edge, so its corners are no vertices of a's.
+    Triangulation moved = s;
+    for (std::size_t v = static_cast<std::size_t>(offset); v < moved.vertices.size(); ++v)
+        moved.vertices[v].z() += 0.5;
+    EXPECT_THAT(test::input_error_of([&] { check_surface(moved, "t", contacts); }),
+                HasSubstr("intersect"));
+    // And a tetrahedron with a vertex at a's corner (1, 1, 1) that reaches into a: its faces
+    // meet a's beyond the coincident vertex.
+    Triangulation tet = a;
+    const auto base = static_cast<std::int32_t>(tet.vertices.size());
+    std::array<Vec3, 4> p = {Vec3(1, 1, 1), Vec3(0.5, 0.5, 0.5), Vec3(2, 1.5, 1), Vec3(1.5, 2, 1)};
+    if ((p[1] - p[0]).cross(p[2] - p[0]).dot(p[3] - p[0]) > 0) std::swap(p[2], p[3]);
+    tet.vertices.insert(tet.vertices.end(), p.begin(), p.end());
+    for (const std::array<std::int32_t, 3>& f :
+         {std::array<std::int32_t, 3>{0, 1, 2}, {0, 3, 1}, {0, 2, 3}, {1, 3, 2}}) {
+        tet.facets.push_back({base + f[0], base + f[1], base + f[2]});
+        tet.facet_component.push_back(0);
+    }
+    EXPECT_THAT(test::input_error_of([&] { check_surface(tet, "t", contacts); }),
+                HasSubstr("intersect"));
 }
 
 TEST(Checks3d, LargeSphereIsCheckedQuickly) {
