@@ -107,9 +107,13 @@ template <int Dim> struct Repaired {
 };
 
 /// The exact repair (nothing moves), then check_surface; only if that fails, the snapping
-/// repair of features below round-off on the same rounded union, and the check again.
+/// repair of features below round-off on the same rounded union, and the check again. A union
+/// split along contacts (not `merged.manifold`) touches itself at coincident vertices there,
+/// which the check then allows (SurfaceCheckOptions).
 template <int Dim> Repaired<Dim> repair_union(surface_detail::MergedShells<Dim> merged) {
     Repaired<Dim> out;
+    SurfaceCheckOptions options;
+    options.allow_contact_at_coincident_vertices = !merged.manifold;
     std::string first_problem;
     for (const bool snap : {false, true}) {
         out.merged = merged;
@@ -121,7 +125,7 @@ template <int Dim> Repaired<Dim> repair_union(surface_detail::MergedShells<Dim> 
         out.voids = drop_voids(out.merged.surface);
         try {
             surface_detail::ScopedLibraryFpEnv fp(surface_detail::Denormals::keep);
-            check_surface(out.merged.surface, "surface union");
+            check_surface(out.merged.surface, "surface union", options);
             return out;
         } catch (const InputError& e) {
             if (!snap) {
@@ -216,16 +220,21 @@ template <int Dim> Surface<Dim> surface_union(const Surface<Dim>& surface) {
         try {
             merged = united.unite(batches);
         } catch (const InputError& e) {
-            if (weld_notes[g].empty()) throw;
-            throw InputError(std::string(e.what()) + weld_notes[g]);
+            throw InputError(fmt::format("{} (components {}){}", e.what(),
+                                         component_names(surface, shells, group), weld_notes[g]));
         }
         const auto check_start = std::chrono::steady_clock::now();
         const std::string names = component_names(surface, shells, group);
-        if (!merged.manifold)
-            throw InputError(fmt::format(
-                "surface union of components {}: the union is not a manifold surface (shells "
-                "touch along an edge or at a single point){}; move them apart or make them overlap",
-                names, weld_notes[g]));
+        if (!merged.manifold && Dim == 3)
+            spdlog::info("surface union of components {}: shells touch along an edge or at a "
+                         "point; united by exact classification and split there, one copy per "
+                         "fluid wedge ({} edge(s) of four or more triangles, {} extra vertex "
+                         "copies)",
+                         names, merged.contact_edges, merged.contact_vertices);
+        if (!merged.manifold && Dim == 2)
+            spdlog::info("surface union of components {}: shells touch at {} point(s); the "
+                         "union's loops pass there twice, one vertex per fluid wedge",
+                         names, merged.contact_vertices);
         Repaired<Dim> result = repair_union(std::move(merged));
         if (!result.error.empty())
             throw InputError(

@@ -100,7 +100,29 @@ template <> ShellBoolean<2>::~ShellBoolean() = default;
 
 template <> bool ShellBoolean<2>::overlap(std::int32_t a, std::int32_t b) {
     ScopedLibraryFpEnv fp(Denormals::keep);
-    return CGAL::do_intersect(m_impl->polygon_of(a), m_impl->polygon_of(b));
+    const Polygon& pa = m_impl->polygon_of(a);
+    const Polygon& pb = m_impl->polygon_of(b);
+    if (CGAL::do_intersect(pa, pb)) return true; // the interiors overlap (regularised test)
+    // Boundaries that touch (a shared segment or point) count too, as in 3D: the union then
+    // joins loops that share a segment, and splits a loop that touches itself at a point.
+    const std::vector<Kernel::Segment_2> ea(pa.edges_begin(), pa.edges_end());
+    const std::vector<Kernel::Segment_2> eb(pb.edges_begin(), pb.edges_end());
+    const auto boxes = [](const std::vector<Kernel::Segment_2>& edges) {
+        std::vector<Box> out;
+        for (std::size_t i = 0; i < edges.size(); ++i)
+            out.push_back(
+                segment_box(edges[i].source(), edges[i].target(), static_cast<std::int32_t>(i)));
+        return out;
+    };
+    std::vector<Box> boxes_a = boxes(ea), boxes_b = boxes(eb);
+    bool touch = false;
+    CGAL::box_intersection_d(boxes_a.begin(), boxes_a.end(), boxes_b.begin(), boxes_b.end(),
+                             [&](const Box& x, const Box& y) {
+                                 touch = touch ||
+                                         CGAL::do_intersect(ea[static_cast<std::size_t>(x.info())],
+                                                            eb[static_cast<std::size_t>(y.info())]);
+                             });
+    return touch;
 }
 
 template <>
@@ -209,6 +231,16 @@ MergedShells<2> ShellBoolean<2>::unite(const std::vector<std::vector<std::int32_
         }
         merged.surface.facets.back()[1] = first; // close the loop
     }
+    // A loop that touches itself, or two loops that touch, at a point (shells touching at a
+    // corner) visit it twice: two vertices at one point, each joining the two segments that
+    // bound one fluid wedge there (CGAL traces the boundary of each face of the arrangement).
+    std::vector<Vec2> sorted = merged.surface.vertices;
+    std::sort(sorted.begin(), sorted.end(), [](const Vec2& a, const Vec2& b) {
+        return a.x() != b.x() ? a.x() < b.x() : a.y() < b.y();
+    });
+    for (std::size_t i = 0; i + 1 < sorted.size(); ++i)
+        if (sorted[i] == sorted[i + 1]) ++merged.contact_vertices;
+    merged.manifold = merged.contact_vertices == 0;
     return merged;
 }
 

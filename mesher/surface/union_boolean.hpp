@@ -15,9 +15,14 @@ namespace cartwheel::surface_detail {
 
 /// The union of one group of shells.
 template <int Dim> struct MergedShells {
-    Surface<Dim> surface;         ///< the union's boundary, components as in the input
-    bool manifold = true;         ///< false: CGAL found a non-manifold union (touching shells)
-    std::size_t new_vertices = 0; ///< vertices not at an input vertex (rounded to double)
+    Surface<Dim> surface; ///< the union's boundary, components as in the input
+    /// false: the union is not a manifold (shells touch along an edge or at a point) and its
+    /// surface is split there, one copy of a contact vertex (3D: and edge) per fluid wedge (3D:
+    /// built by exact classification, union_3d.cpp; 2D: CGAL's loops, union_2d.cpp)
+    bool manifold = true;
+    std::size_t contact_edges = 0;    ///< 3D: edges of more than two faces split
+    std::size_t contact_vertices = 0; ///< extra copies of vertices where shells touch
+    std::size_t new_vertices = 0;     ///< vertices not at an input vertex (rounded to double)
     /// Per vertex of `surface`: 1 if it is new (rounded to double), 0 if at an input vertex.
     std::vector<char> rounded;
 };

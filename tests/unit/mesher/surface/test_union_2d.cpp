@@ -4,12 +4,16 @@
 
 #include "common/geometry/checks.hpp"
 #include "common/shapes/airfoils.hpp"
+#include "mesher/cutcell/cut_cell.hpp"
 #include "tests/support/fpe.hpp"
 #include "tests/support/validation_table.hpp"
+#include "tests/unit/mesher/contact_shapes.hpp"
 #include "tests/unit/mesher/surface/cgal_reference.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <numeric>
 
 #include <gtest/gtest.h>
 
@@ -157,6 +161,86 @@ TEST(SurfaceUnion2d, EnclosedVoidIsDropped) {
     EXPECT_DOUBLE_EQ(enclosed_volume(u), 9.0);
     expect_on_own_component(u, s);
 }
+
+// Components that touch (issue 23), 2D: rectangles sharing a segment of their sides, touching
+// at a corner, a loop of bars that touches itself at corners. Touching loops are united (as in
+// 3D); a point where loops touch is passed twice, one vertex per fluid wedge.
+namespace contact {
+
+using test::joined;
+using test::mesh_problems;
+
+Polyline expect_unites_and_meshes(const std::string& name, const Polyline& s, double exact,
+                                  std::size_t shells = 1) {
+    test::FpeTrapsOff traps;
+    const Polyline u = surface_union(s);
+    SurfaceCheckOptions contacts;
+    contacts.allow_contact_at_coincident_vertices = true;
+    EXPECT_EQ(check_surface(u, name, contacts).shells.size(), shells) << name;
+    EXPECT_NEAR(enclosed_volume(u), exact, 1e-14 * exact) << name;
+    expect_on_own_component(u, s);
+    EXPECT_EQ(mesh_problems<2>("contact2_" + name, s, 7, "[-1.7, -1.9]", "[4.3, 4.1]", exact), "")
+        << name;
+    EXPECT_EQ(mesh_problems<2>("contact2_grid_" + name, s, 7, "[-2.0, -2.0]", "[4.0, 4.0]", exact),
+              "")
+        << name;
+    return u;
+}
+
+TEST(SurfaceUnion2dContact, RectanglesSharingPartOfASideUnite) {
+    const Polyline a = rectangle("a", Vec2(0, 0), Vec2(1, 1));
+    struct Arrangement {
+        const char* name;
+        Polyline b;
+        double area;
+        Vec2 lo, hi; // the shared segment
+    };
+    for (const Arrangement& t :
+         {Arrangement{"part_side", rectangle("b", Vec2(1, 0.5), Vec2(2, 1.5)), 2.0, Vec2(1, 0.5),
+                      Vec2(1, 1)},
+          Arrangement{"on_side", rectangle("b", Vec2(0.25, 1), Vec2(0.5, 1.5)), 1.125,
+                      Vec2(0.25, 1), Vec2(0.5, 1)},
+          Arrangement{"whole_side", rectangle("b", Vec2(1, 0), Vec2(2, 1)), 2.0, Vec2(1, 0),
+                      Vec2(1, 1)}}) {
+        const Polyline u = expect_unites_and_meshes(t.name, joined<2>({a, t.b}), t.area);
+        for (const auto& f : u.facets) { // no segment left on the shared one
+            const Vec2 mid = 0.5 * (u.vertices[f[0]] + u.vertices[f[1]]);
+            EXPECT_FALSE((mid.array() >= t.lo.array()).all() && (mid.array() <= t.hi.array()).all())
+                << t.name;
+        }
+    }
+}
+
+TEST(SurfaceUnion2dContact, RectanglesTouchingAtACornerSplitThere) {
+    const Polyline u = expect_unites_and_meshes(
+        "corner",
+        joined<2>({rectangle("a", Vec2(0, 0), Vec2(1, 1)), rectangle("b", Vec2(1, 1), Vec2(2, 2))}),
+        2.0);
+    // The corner is passed twice, each time between the sides that bound one fluid wedge: a cut
+    // cell around it has two fluid regions.
+    std::vector<std::int32_t> all(u.facets.size());
+    std::iota(all.begin(), all.end(), 0);
+    Bounds<2> cell;
+    cell.lo = Vec2(0.9, 0.85);
+    cell.hi = Vec2(1.2, 1.1);
+    const CutCell<2> cut = compute_cut_cell<2>(cell, u, all, false);
+    ASSERT_EQ(cut.regions.size(), 2u);
+    std::vector<double> areas = {cut.regions[0].volume, cut.regions[1].volume};
+    std::sort(areas.begin(), areas.end());
+    EXPECT_NEAR(areas[0], 0.1 * 0.1, 1e-17);
+    EXPECT_NEAR(areas[1], 0.2 * 0.15, 1e-17);
+}
+
+TEST(SurfaceUnion2dContact, LoopTouchingItselfAtCorners) {
+    // A U of overlapping bars closed by a fourth that touches two of them at a corner each: the
+    // pocket inside is sealed (it meets the far field at no more than points), a void dropped.
+    const Polyline s = joined<2>(
+        {rectangle("a", Vec2(0, 0), Vec2(3, 1)), rectangle("b", Vec2(2, 0), Vec2(3, 3)),
+         rectangle("c", Vec2(0, 2), Vec2(2.5, 3)), rectangle("d", Vec2(-1, 1), Vec2(0, 2))});
+    expect_unites_and_meshes("u_shape", s, 10.0);
+}
+
+} // namespace contact
 
 } // namespace
 } // namespace cartwheel

@@ -7,8 +7,10 @@
 #include "common/geometry/checks.hpp"
 #include "common/shapes/recipe.hpp"
 #include "common/shapes/solids.hpp"
+#include "mesher/cutcell/cut_cell.hpp"
 #include "tests/support/fpe.hpp"
 #include "tests/support/validation_table.hpp"
+#include "tests/unit/mesher/contact_shapes.hpp"
 #include "tests/unit/mesher/surface/cgal_reference.hpp"
 #include "tests/unit/mesher/surface/spheres.hpp"
 
@@ -16,6 +18,7 @@
 #include <chrono>
 #include <cmath>
 #include <numbers>
+#include <numeric>
 
 #include <gtest/gtest.h>
 
@@ -298,6 +301,148 @@ TEST(SurfaceUnion3d, UncantedXTailsSurviveRounding) {
         EXPECT_GT(std::count(u.facet_component.begin(), u.facet_component.end(), c), 100)
             << u.components[c].name;
 }
+
+// ---------------------------------------------------------------------------------------------
+// Components that touch (issue 23): sharing a face area, a fin's flat root face in a flat facet
+// of a polygonal body, along an edge, at a point. Every contact is exact in double. Each union
+// must have the exact volume (touching parts overlap in no volume: the sum of the parts) and
+// mesh with the invariants (tests/unit/mesher/contact_shapes.hpp).
+
+namespace contact {
+
+using test::box;
+using test::joined;
+using test::mesh_problems;
+
+/// The union of `s`, checked (contacts at coincident vertices allowed), its volume exact to
+/// round-off, and meshed at `max_level` in [-1.7, 4.3] x [-1.9, 4.1] x [-2.1, 3.9] (no grid plane
+/// through the contacts) and in [-2, 4]^3 (grid planes through them: the ties of the
+/// perturbation); returns the union.
+Triangulation expect_unites_and_meshes(const std::string& name, const Triangulation& s,
+                                       double exact, std::size_t shells = 1) {
+    FpeTrapsOff traps;
+    const Triangulation u = surface_union(s);
+    SurfaceCheckOptions contacts;
+    contacts.allow_contact_at_coincident_vertices = true;
+    EXPECT_EQ(check_surface(u, name, contacts).shells.size(), shells) << name;
+    EXPECT_NEAR(enclosed_volume(u), exact, 1e-14 * exact) << name;
+    EXPECT_EQ(
+        mesh_problems<3>("contact_" + name, s, 5, "[-1.7, -1.9, -2.1]", "[4.3, 4.1, 3.9]", exact),
+        "")
+        << name;
+    EXPECT_EQ(mesh_problems<3>("contact_grid_" + name, s, 5, "[-2.0, -2.0, -2.0]",
+                               "[4.0, 4.0, 4.0]", exact),
+              "")
+        << name;
+    return u;
+}
+
+TEST(SurfaceUnion3dContact, BoxesSharingAFaceAreaUnite) {
+    const Triangulation a = box("a", {0, 0, 0}, {1, 1, 1});
+    // the whole face, part of it, a small box standing on it, and the same off dyadic numbers
+    const Triangulation whole =
+        expect_unites_and_meshes("whole_face", joined<3>({a, box("b", {1, 0, 0}, {2, 1, 1})}), 2.0);
+    for (const auto& f : whole.facets) // the shared face is gone
+        EXPECT_FALSE(whole.vertices[f[0]].x() == 1.0 && whole.vertices[f[1]].x() == 1.0 &&
+                     whole.vertices[f[2]].x() == 1.0);
+    expect_unites_and_meshes("part_face", joined<3>({a, box("b", {1, 0.25, 0.5}, {2, 0.75, 1.5})}),
+                             1.5);
+    expect_unites_and_meshes("on_face", joined<3>({a, box("b", {0.25, 0.25, 1}, {0.75, 0.5, 1.5})}),
+                             1.0625);
+    const Triangulation p = box("p", {0.1, 0.1, 0.1}, {1.1, 1.1, 1.1});
+    const Triangulation q = box("q", {1.1, 0.3, 0.7}, {2.3, 0.9, 1.7});
+    expect_unites_and_meshes("off_dyadic", joined<3>({p, q}),
+                             enclosed_volume(p) + enclosed_volume(q));
+}
+
+TEST(SurfaceUnion3dContact, FinRootFaceInAFlatFacetOfAPolygonalBody) {
+    // A 64-gon cylinder; the fin's root face lies exactly in the plane of its top facet:
+    // narrower than the facet, and as wide as it (the fin's root edges on the body's edges).
+    const int n = 64;
+    const Triangulation body = test::ngon_prism("body", n, 0.5, -1.0, 3.0);
+    const double z = test::top_facet_z(0.5, n), w = test::top_facet_half_width(0.5, n);
+    for (const double half : {0.02, w}) {
+        const Triangulation fin = box("fin", {1.0, -half, z}, {2.0, half, z + 1.0});
+        const std::string name = half == w ? "fin_full_facet" : "fin_in_facet";
+        const Triangulation u = expect_unites_and_meshes(
+            name, joined<3>({body, fin}), enclosed_volume(body) + enclosed_volume(fin));
+        // The root face is gone: no fin facet left in the facet's plane.
+        for (std::size_t f = 0; f < u.facets.size(); ++f)
+            if (u.facet_component[f] == 1) {
+                bool in_plane = true;
+                for (int k = 0; k < 3; ++k)
+                    in_plane = in_plane && u.vertices[u.facets[f][k]].z() == z;
+                EXPECT_FALSE(in_plane) << name << ": fin facet " << f;
+            }
+    }
+}
+
+TEST(SurfaceUnion3dContact, BoxesTouchingAlongAnEdgeUniteAndSplitThere) {
+    const Triangulation a = box("a", {0, 0, 0}, {1, 1, 1});
+    const Triangulation u =
+        expect_unites_and_meshes("edge", joined<3>({a, box("b", {1, 1, 0}, {2, 2, 1})}), 2.0);
+    // The contact edge x = y = 1 is there twice, each copy bounding one fluid wedge: a cut cell
+    // around it has two fluid regions (the two boxes as they are, or an edge of four facets,
+    // would join them into one).
+    std::vector<std::int32_t> all(u.facets.size());
+    std::iota(all.begin(), all.end(), 0);
+    Bounds<3> cell;
+    cell.lo = Vec3(0.9, 0.85, 0.4);
+    cell.hi = Vec3(1.2, 1.1, 0.6);
+    const CutCell<3> cut = compute_cut_cell<3>(cell, u, all, false);
+    ASSERT_EQ(cut.regions.size(), 2u);
+    std::vector<double> volumes = {cut.regions[0].volume, cut.regions[1].volume};
+    std::sort(volumes.begin(), volumes.end());
+    EXPECT_NEAR(volumes[0], 0.1 * 0.1 * 0.2, 1e-17);  // x < 1 < y
+    EXPECT_NEAR(volumes[1], 0.2 * 0.15 * 0.2, 1e-17); // y < 1 < x
+
+    // Along part of an edge, and off dyadic numbers.
+    expect_unites_and_meshes("part_edge", joined<3>({a, box("b", {1, 1, 0.5}, {2, 2, 1.5})}), 2.0);
+    const Triangulation p = box("p", {0.1, 0.1, 0.1}, {1.1, 1.3, 0.7});
+    const Triangulation q = box("q", {1.1, 1.3, 0.3}, {2.3, 2.2, 1.9});
+    expect_unites_and_meshes("edge_off_dyadic", joined<3>({p, q}),
+                             enclosed_volume(p) + enclosed_volume(q));
+}
+
+TEST(SurfaceUnion3dContact, ShellTouchingItselfAlongTwoEdges) {
+    // A U of overlapping bars closed by a fourth that touches two of them along an edge each:
+    // one shell that touches itself; the pocket inside stays fluid (open in z).
+    const Triangulation s =
+        joined<3>({box("a", {0, 0, 0}, {3, 1, 1}), box("b", {2, 0, 0}, {3, 3, 1}),
+                   box("c", {0, 2, 0}, {2.5, 3, 1}), box("d", {-1, 1, 0}, {0, 2, 1})});
+    expect_unites_and_meshes("u_shape", s, 8.0);
+}
+
+TEST(SurfaceUnion3dContact, WedgeEdgeOnAFaceOrAlongAnEdge) {
+    const Triangulation a = box("a", {0, 0, 0}, {1, 1, 1});
+    const double wedge = 0.5 * 0.5 * 0.5 * 0.5; // section 0.5 x 0.5 / 2, length 0.5
+    expect_unites_and_meshes("wedge_on_face",
+                             joined<3>({a, test::wedge("w", 0.25, 0.75, 0.5, 1.0, 0.25, 1.5)}),
+                             1.0 + wedge);
+    expect_unites_and_meshes("wedge_on_edge",
+                             joined<3>({a, test::wedge("w", 0.25, 0.75, 1.0, 1.0, 0.25, 1.5)}),
+                             1.0 + wedge);
+    expect_unites_and_meshes("wedge_over_edge",
+                             joined<3>({a, test::wedge("w", -0.25, 0.75, 0.5, 1.0, 0.25, 1.5)}),
+                             1.0 + 2.0 * wedge);
+}
+
+TEST(SurfaceUnion3dContact, ShellsTouchingAtAPoint) {
+    const Triangulation a = box("a", {0, 0, 0}, {1, 1, 1});
+    const double pyramid = 0.5 * 0.5 * 0.5 / 3.0;
+    expect_unites_and_meshes("vertex", joined<3>({a, box("b", {1, 1, 1}, {2, 2, 2})}), 2.0, 2);
+    expect_unites_and_meshes("apex_on_face",
+                             joined<3>({a, test::pyramid("p", {0.5, 0.5, 1}, 0.25, 0.5)}),
+                             1.0 + pyramid, 2);
+    expect_unites_and_meshes("apex_on_edge",
+                             joined<3>({a, test::pyramid("p", {0.5, 1, 1}, 0.25, 0.5)}),
+                             1.0 + pyramid, 2);
+    expect_unites_and_meshes("apex_on_vertex",
+                             joined<3>({a, test::pyramid("p", {1, 1, 1}, 0.25, 0.5)}),
+                             1.0 + pyramid, 2);
+}
+
+} // namespace contact
 
 } // namespace
 } // namespace cartwheel
