@@ -10,6 +10,12 @@
 // overhanging it or ahead of it; none, two or four canards at 0, +-15 (the actuator's limit)
 // or 7.3 deg), and two copies of a real Cart3D file placed to intersect.
 // 2D: an airfoil with a flap, and circles touching or overlapping at exact angles.
+// Touching parts (3D and 2D): boxes sharing part of a face, a fin whose root face lies in a
+// flat facet of a polygonal cylinder, boxes touching along an edge, a wedge lying on its edge
+// on a face or along an edge, a box or a pyramid touching at a point, a face and an edge
+// contact in one group, a U of bars that touches itself along edges; rectangles sharing part
+// of a side, touching at a corner, a U of bars closed at two corners. Each is moved by an
+// exact symmetry and a shift, so the contacts stay exact, and its union's volume is known.
 //
 // Counts: `Campaign.*` runs the CI share (label unit); the DISABLED_ `CampaignSlow.*` tests
 // run ten times as many other seeds (ctest label slow, test_union_campaign_slow).
@@ -20,10 +26,12 @@
 
 #include "tests/support/fpe.hpp"
 #include "tests/support/test_paths.hpp"
+#include "tests/unit/mesher/contact_shapes.hpp"
 #include "tests/unit/mesher/mesh_case.hpp"
 #include "tests/unit/mesher/mesh_invariants.hpp"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -33,6 +41,7 @@
 #include <random>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <gtest/gtest.h>
 #include <spdlog/spdlog.h>
 
@@ -310,6 +319,228 @@ int campaign_2d(std::uint64_t first_seed, int count) {
     return failures;
 }
 
+/// A random arrangement of parts that touch (issue 23), 3D or 2D, with the exact volume of
+/// their union (the parts overlap nowhere, or in boxes whose volume is known), and the text
+/// that reproduces it.
+template <int Dim> struct ContactArrangement {
+    Surface<Dim> surface;
+    double volume = 0.0;
+    std::string recipe;
+};
+
+/// "(x, y, z)" of a point, for the recipes.
+template <int Dim> std::string coords(const Vec<Dim>& v) {
+    return fmt::format("({})", fmt::join(v.data(), v.data() + Dim, ", "));
+}
+
+/// Volume of the intersection of the boxes [alo, ahi] and [blo, bhi].
+template <int Dim> double box_overlap(const Vec<Dim>& alo, const Vec<Dim>& ahi, const Vec<Dim>& blo,
+                                      const Vec<Dim>& bhi) {
+    double v = 1.0;
+    for (int d = 0; d < Dim; ++d)
+        v *= std::max(0.0, std::min(ahi[d], bhi[d]) - std::max(alo[d], blo[d]));
+    return v;
+}
+
+/// Moves `s` by an exact symmetry (axes permuted, signs flipped) and a translation, both the
+/// same for every part, so that coordinates equal before are equal after: every contact stays
+/// exact. The translation is 0 or off the dyadic numbers (then no grid plane meets a contact).
+template <int Dim> void exact_move(std::mt19937_64& rng, Surface<Dim>& s, std::string& recipe) {
+    std::array<int, Dim> axes;
+    std::iota(axes.begin(), axes.end(), 0);
+    std::shuffle(axes.begin(), axes.end(), rng);
+    Vec<Dim> sign, shift;
+    for (int d = 0; d < Dim; ++d) {
+        sign[d] = chance(rng, 0.5) ? -1.0 : 1.0;
+        shift[d] = 0.0;
+    }
+    const bool off_grid = chance(rng, 0.5);
+    if (off_grid)
+        for (int d = 0; d < Dim; ++d) shift[d] = pick<double>(rng, {0.1, 0.3, -0.7, 1.0 / 3.0});
+    for (Vec<Dim>& v : s.vertices) {
+        Vec<Dim> w;
+        for (int d = 0; d < Dim; ++d)
+            w[d] = sign[d] * v[axes[static_cast<std::size_t>(d)]] + shift[d];
+        v = w;
+    }
+    // A reflection turns the orientation inside out.
+    double det = 1.0;
+    for (int d = 0; d < Dim; ++d) det *= sign[d];
+    for (int i = 0; i < Dim; ++i)
+        for (int j = i + 1; j < Dim; ++j)
+            if (axes[static_cast<std::size_t>(i)] > axes[static_cast<std::size_t>(j)]) det = -det;
+    if (det < 0)
+        for (auto& f : s.facets) std::swap(f[0], f[1]);
+    recipe += fmt::format("; then axes ({}), signs {}, shifted by {}", fmt::join(axes, ", "),
+                          coords<Dim>(sign), coords<Dim>(shift));
+}
+
+ContactArrangement<3> random_contact_3d(std::uint64_t seed) {
+    std::mt19937_64 rng(seed);
+    ContactArrangement<3> a;
+    const auto eighths = [&](int lo, int hi) {
+        return std::uniform_int_distribution<>(lo, hi)(rng) / 8.0;
+    };
+    const Vec3 lo(0, 0, 0), hi(1, 1, 1);
+    Triangulation base = test::box("a", lo, hi);
+    const int kind = std::uniform_int_distribution<>(0, 5)(rng);
+    if (kind == 0) { // face contact: b on the face x = 1, any part of it, or standing on it
+        const Vec3 blo(1.0, eighths(-4, 6), eighths(-4, 6));
+        const Vec3 bhi(1.0 + eighths(1, 8), blo.y() + eighths(1, 8), blo.z() + eighths(1, 8));
+        a.surface = test::joined<3>({base, test::box("b", blo, bhi)});
+        a.volume = 1.0 + (bhi - blo).prod();
+        a.recipe = fmt::format("box a [0, 1]^3, box b [{}, {}]", coords(blo), coords(bhi));
+    } else if (kind == 1) { // a fin's root face in the top facet of a polygonal cylinder
+        const int n = pick<int>(rng, {16, 32, 64, 128});
+        const double r = 0.5;
+        const Triangulation body = test::ngon_prism("body", n, r, -1.0, 2.0);
+        const double z = test::top_facet_z(r, n), w = test::top_facet_half_width(r, n);
+        const double half = chance(rng, 0.3) ? w : w * pick<double>(rng, {0.25, 0.5, 0.75});
+        const double x0 = eighths(-8, 8), chord = eighths(1, 8), span = eighths(2, 8);
+        const Triangulation fin = test::box("fin", {x0, -half, z}, {x0 + chord, half, z + span});
+        a.surface = test::joined<3>({body, fin});
+        a.volume = enclosed_volume(body) + enclosed_volume(fin);
+        a.recipe = fmt::format("{}-gon cylinder r 0.5 x in [-1, 2], fin x in [{}, {}], half "
+                               "width {} of the facet's {}, span {}",
+                               n, x0, x0 + chord, half, w, span);
+    } else if (kind == 2) { // edge contact: b across the edge x = y = 1, all or part of it
+        const Vec3 blo(1.0, 1.0, eighths(-4, 6));
+        const Vec3 bhi(1.0 + eighths(1, 8), 1.0 + eighths(1, 8), blo.z() + eighths(1, 8));
+        a.surface = test::joined<3>({base, test::box("b", blo, bhi)});
+        a.volume = 1.0 + (bhi - blo).prod();
+        a.recipe = fmt::format("box a [0, 1]^3, box b [{}, {}]", coords(blo), coords(bhi));
+    } else if (kind == 3) { // a wedge on its edge: on the top face, along its edge, across it
+        const double y0 = pick<double>(rng, {0.5, 1.0, 0.25});
+        const double x0 = eighths(-4, 6), len = eighths(1, 8), h = eighths(1, 4);
+        const double z1 = 1.0 + eighths(1, 8);
+        a.surface = test::joined<3>({base, test::wedge("w", x0, x0 + len, y0, 1.0, h, z1)});
+        a.volume = 1.0 + len * h * (z1 - 1.0);
+        a.recipe = fmt::format("box a [0, 1]^3, wedge x in [{}, {}], edge y {} z 1, top z {} "
+                               "half width {}",
+                               x0, x0 + len, y0, z1, h);
+    } else if (kind == 4) { // point contact: a box at a vertex, a pyramid's apex on the top
+        if (chance(rng, 0.3)) {
+            const Vec3 bhi(1.0 + eighths(1, 8), 1.0 + eighths(1, 8), 1.0 + eighths(1, 8));
+            a.surface = test::joined<3>({base, test::box("b", hi, bhi)});
+            a.volume = 1.0 + (bhi - hi).prod();
+            a.recipe = fmt::format("box a [0, 1]^3, box b [(1, 1, 1), {}]", coords(bhi));
+        } else {
+            const Vec3 apex(pick<double>(rng, {0.5, 1.0, 0.375}), pick<double>(rng, {0.5, 1.0}),
+                            1.0);
+            const double w = eighths(1, 4), h = eighths(1, 8);
+            a.surface = test::joined<3>({base, test::pyramid("p", apex, w, h)});
+            a.volume = 1.0 + 4.0 * w * w * h / 3.0;
+            a.recipe = fmt::format("box a [0, 1]^3, pyramid apex {}, half width {}, height {}",
+                                   coords(apex), w, h);
+        }
+    } else { // mixed: b sharing part of a's face x = 1, c touching b along an edge; or a U of
+             // overlapping bars closed by one touching two of them along an edge each
+        if (chance(rng, 0.5)) {
+            const Vec3 blo(1.0, eighths(0, 4), 0.0), bhi(2.0, blo.y() + eighths(2, 8), 1.0);
+            const Vec3 clo(2.0, bhi.y(), eighths(-4, 4));
+            const Vec3 chi(2.0 + eighths(1, 8), bhi.y() + eighths(1, 8), clo.z() + eighths(2, 8));
+            a.surface = test::joined<3>({base, test::box("b", blo, bhi), test::box("c", clo, chi)});
+            a.volume = 1.0 + (bhi - blo).prod() + (chi - clo).prod();
+            a.recipe = fmt::format("box a [0, 1]^3, b [{}, {}], c [{}, {}]", coords(blo),
+                                   coords(bhi), coords(clo), coords(chi));
+        } else {
+            const double t = pick<double>(rng, {1.0, 0.5, 0.75});
+            const Vec3 alo(0, 0, 0), ahi(3, t, 1), blo(2, 0, 0), bhi(3, 3, 1);
+            const Vec3 clo(0, 2, 0), chi(2.5, 3, 1), dlo(-1, t, 0), dhi(0, 2, 1);
+            a.surface = test::joined<3>({test::box("a", alo, ahi), test::box("b", blo, bhi),
+                                         test::box("c", clo, chi), test::box("d", dlo, dhi)});
+            a.volume = (ahi - alo).prod() + (bhi - blo).prod() + (chi - clo).prod() +
+                       (dhi - dlo).prod() - box_overlap<3>(alo, ahi, blo, bhi) -
+                       box_overlap<3>(blo, bhi, clo, chi);
+            a.recipe = fmt::format("U of boxes [0, 3]x[0, {0}]x[0, 1], [2, 3]x[0, 3]x[0, 1], "
+                                   "[0, 2.5]x[2, 3]x[0, 1] closed by [-1, 0]x[{0}, 2]x[0, 1]",
+                                   t);
+        }
+    }
+    exact_move<3>(rng, a.surface, a.recipe);
+    return a;
+}
+
+ContactArrangement<2> random_contact_2d(std::uint64_t seed) {
+    std::mt19937_64 rng(seed);
+    ContactArrangement<2> a;
+    const auto eighths = [&](int lo, int hi) {
+        return std::uniform_int_distribution<>(lo, hi)(rng) / 8.0;
+    };
+    const Polyline base = test::rectangle("a", Vec2(0, 0), Vec2(1, 1));
+    const int kind = std::uniform_int_distribution<>(0, 2)(rng);
+    if (kind == 0) { // sharing part of the side x = 1, or standing on it
+        const Vec2 blo(1.0, eighths(-4, 6)), bhi(1.0 + eighths(1, 8), blo.y() + eighths(1, 8));
+        a.surface = test::joined<2>({base, test::rectangle("b", blo, bhi)});
+        a.volume = 1.0 + (bhi - blo).prod();
+        a.recipe = fmt::format("square a [0, 1]^2, rectangle b [{}, {}]", coords(blo), coords(bhi));
+    } else if (kind == 1) { // touching at a corner
+        const Vec2 bhi(1.0 + eighths(1, 8), 1.0 + eighths(1, 8));
+        a.surface = test::joined<2>({base, test::rectangle("b", Vec2(1, 1), bhi)});
+        a.volume = 1.0 + (bhi - Vec2(1, 1)).prod();
+        a.recipe = fmt::format("square a [0, 1]^2, rectangle b [(1, 1), {}]", coords(bhi));
+    } else { // a U closed at two corners: the pocket is sealed and counts as body
+        const double t = pick<double>(rng, {1.0, 0.5});
+        a.surface = test::joined<2>({test::rectangle("a", Vec2(0, 0), Vec2(3, t)),
+                                     test::rectangle("b", Vec2(2, 0), Vec2(3, 3)),
+                                     test::rectangle("c", Vec2(0, 2), Vec2(2.5, 3)),
+                                     test::rectangle("d", Vec2(-1, t), Vec2(0, 2))});
+        a.volume = 9.0 + (2.0 - t);
+        a.recipe = fmt::format("U of rectangles [0, 3]x[0, {0}], [2, 3]x[0, 3], [0, 2.5]x[2, 3] "
+                               "closed by [-1, 0]x[{0}, 2]",
+                               t);
+    }
+    exact_move<2>(rng, a.surface, a.recipe);
+    return a;
+}
+
+/// Runs `count` contact arrangements from `first_seed` (3D if `Dim` is 3), each meshed in a box
+/// of 6 about the parts (grid planes through the contacts when the parts were not shifted):
+/// the invariants of mesh_problems and the union's exact volume; returns the failures.
+template <int Dim> int contact_campaign(std::uint64_t first_seed, int count) {
+    if (!std::getenv("CAMPAIGN_VERBOSE")) spdlog::set_level(spdlog::level::warn);
+    int failures = 0;
+    const auto start = std::chrono::steady_clock::now();
+    for (int i = 0; i < count; ++i) {
+        const std::uint64_t seed = first_seed + static_cast<std::uint64_t>(i);
+        std::string what, recipe;
+        try {
+            ContactArrangement<Dim> a;
+            if constexpr (Dim == 3)
+                a = random_contact_3d(seed);
+            else
+                a = random_contact_2d(seed);
+            recipe = a.recipe;
+            const Bounds<Dim> b = bounds(a.surface);
+            Vec<Dim> lo, hi;
+            for (int d = 0; d < Dim; ++d) {
+                lo[d] = std::floor(b.lo[d]) - 2.0;
+                hi[d] = lo[d] + 6.0 * std::ceil((b.hi[d] - lo[d] + 1.0) / 6.0);
+            }
+            const auto array = [](const Vec<Dim>& v) {
+                return fmt::format("[{}]", fmt::join(v.data(), v.data() + Dim, ", "));
+            };
+            test::FpeTrapsOff traps;
+            check_surface(a.surface, recipe);
+            what = test::mesh_problems<Dim>(fmt::format("campaign_contact_{}_{}", Dim, first_seed),
+                                            a.surface, Dim == 3 ? 6 : 8, array(lo), array(hi),
+                                            a.volume);
+        } catch (const std::exception& e) {
+            what = e.what();
+        }
+        if (!what.empty()) {
+            ++failures;
+            ADD_FAILURE() << Dim << "D contact seed " << seed << ": " << what << "\n" << recipe;
+        }
+    }
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    std::printf("%dD contact campaign: %d arrangements from seed %llu, %d failures, %.3f s each\n",
+                Dim, count, static_cast<unsigned long long>(first_seed), failures, seconds / count);
+    spdlog::set_level(spdlog::level::info);
+    return failures;
+}
+
 /// CAMPAIGN_COUNT overrides the number of arrangements (to reproduce or extend by hand).
 int count_or(int fallback) {
     const char* text = std::getenv("CAMPAIGN_COUNT");
@@ -399,6 +630,11 @@ TEST(Campaign, BulletComponentsAndItsQuarterTurnMesh) {
     }
 }
 
+TEST(Campaign, TouchingArrangementsMesh) {
+    EXPECT_EQ(contact_campaign<3>(first_seed_or(1), count_or(120)), 0);
+    EXPECT_EQ(contact_campaign<2>(first_seed_or(1), count_or(500)), 0);
+}
+
 TEST(Campaign, TwoDimensionalArrangementsMesh) {
     EXPECT_EQ(campaign_2d(first_seed_or(1), count_or(1000)), 0);
 }
@@ -408,6 +644,10 @@ TEST(CampaignSlow, DISABLED_MissileArrangementsMesh) {
 }
 TEST(CampaignSlow, DISABLED_IntersectingCart3dFilesMesh) {
     EXPECT_EQ(cart3d_campaign(first_seed_or(100001), count_or(400)), 0);
+}
+TEST(CampaignSlow, DISABLED_TouchingArrangementsMesh) {
+    EXPECT_EQ(contact_campaign<3>(first_seed_or(100001), count_or(1200)), 0);
+    EXPECT_EQ(contact_campaign<2>(first_seed_or(100001), count_or(5000)), 0);
 }
 TEST(CampaignSlow, DISABLED_TwoDimensionalArrangementsMesh) {
     EXPECT_EQ(campaign_2d(first_seed_or(100001), count_or(20000)), 0);
