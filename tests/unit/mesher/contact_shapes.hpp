@@ -11,6 +11,7 @@
 #include "tests/unit/mesher/mesh_invariants.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <string>
@@ -50,6 +51,23 @@ inline Triangulation wedge(const std::string& name, double x0, double x1, double
     }
     t.facets = {{0, 2, 1}, {3, 4, 5}, {0, 1, 4}, {0, 4, 3},
                 {1, 2, 5}, {1, 5, 4}, {2, 0, 3}, {2, 3, 5}};
+    t.facet_component.assign(t.facets.size(), 0);
+    return t;
+}
+
+/// A prism along x (x0 to x1) on the triangle `section` of (y, z) points, oriented outward
+/// whichever way the triangle turns.
+inline Triangulation prism(const std::string& name, double x0, double x1,
+                           std::array<Vec2, 3> section) {
+    const Vec2 u = section[1] - section[0], v = section[2] - section[0];
+    if (u.x() * v.y() - u.y() * v.x() > 0) std::swap(section[1], section[2]);
+    Triangulation t;
+    t.components.push_back({1, name});
+    for (double x : {x0, x1})
+        for (const Vec2& p : section) t.vertices.emplace_back(x, p.x(), p.y());
+    // The section now turns clockwise in (y, z), i.e. counter-clockwise seen from -x.
+    t.facets = {{0, 1, 2}, {3, 5, 4}, {0, 3, 4}, {0, 4, 1},
+                {1, 4, 5}, {1, 5, 2}, {2, 5, 3}, {2, 3, 0}};
     t.facet_component.assign(t.facets.size(), 0);
     return t;
 }

@@ -427,6 +427,29 @@ TEST(SurfaceUnion3dContact, WedgeEdgeOnAFaceOrAlongAnEdge) {
                              1.0 + 2.0 * wedge);
 }
 
+TEST(SurfaceUnion3dContact, ThreeWedgesAboutOneEdge) {
+    // Three prisms whose sections are 40 deg wedges at 0, 120 and 240 deg about the x axis:
+    // an edge of six faces, three fluid wedges between them.
+    std::vector<Triangulation> parts;
+    double volume = 0.0;
+    for (int k = 0; k < 3; ++k) {
+        const double a = k * 2.0 * std::numbers::pi / 3.0, b = a + 40.0 * std::numbers::pi / 180;
+        parts.push_back(test::prism(
+            std::string(1, static_cast<char>('a' + k)), 0.25, 1.25,
+            {Vec2(0, 0), Vec2(std::cos(a), std::sin(a)), Vec2(std::cos(b), std::sin(b))}));
+        volume += enclosed_volume(parts.back());
+    }
+    const Triangulation u =
+        expect_unites_and_meshes("three_wedges", joined<3>({parts[0], parts[1], parts[2]}), volume);
+    // A cut cell about the shared edge has three fluid regions.
+    std::vector<std::int32_t> all(u.facets.size());
+    std::iota(all.begin(), all.end(), 0);
+    Bounds<3> cell;
+    cell.lo = Vec3(0.5, -0.1, -0.1);
+    cell.hi = Vec3(0.7, 0.13, 0.11);
+    EXPECT_EQ(compute_cut_cell<3>(cell, u, all, false).regions.size(), 3u);
+}
+
 TEST(SurfaceUnion3dContact, ShellsTouchingAtAPoint) {
     const Triangulation a = box("a", {0, 0, 0}, {1, 1, 1});
     const double pyramid = 0.5 * 0.5 * 0.5 / 3.0;
