@@ -189,9 +189,8 @@ int missile_campaign(std::uint64_t first_seed, int count, bool light) {
 }
 
 /// Two copies of a Cart3D file, the second turned about a random axis by an exact angle and
-/// moved by a fraction of its size, so that they intersect. (Not a quarter of the bullet's
-/// length: two bullets a diameter apart touch along a line, a non-manifold union that the
-/// mesher refuses by name; see the note on issue 23.)
+/// moved by a fraction of its size, so that they intersect. (Two bullets a diameter apart,
+/// which touch along a line, are TwoBulletsADiameterApartMesh.)
 int cart3d_campaign(std::uint64_t first_seed, int count) {
     if (!std::getenv("CAMPAIGN_VERBOSE")) spdlog::set_level(spdlog::level::warn);
     int failures = 0;
@@ -651,4 +650,33 @@ TEST(CampaignSlow, DISABLED_TouchingArrangementsMesh) {
 }
 TEST(CampaignSlow, DISABLED_TwoDimensionalArrangementsMesh) {
     EXPECT_EQ(campaign_2d(first_seed_or(100001), count_or(20000)), 0);
+}
+
+// Issue 23: two bullets a diameter apart, side by side (the copy turned half a turn about the
+// axis, exactly, then moved by its extent across it). Along y they touch along the line of
+// their extreme vertices (22 edges of four triangles: the union is not a manifold, and used to
+// be refused); along z their flat extreme facets coincide (a face contact).
+TEST(Campaign, TwoBulletsADiameterApartMesh) {
+    test::FpeTrapsOff traps;
+    for (const int axis : {1, 2}) {
+        Triangulation a = read_surface(test::shared_dir() / "data/cart3d/bullet.tri");
+        Triangulation b = renamed_copy(a);
+        const Bounds<3> box = bounds(a);
+        const double shift = box.hi[axis] - box.lo[axis];
+        for (Vec3& v : b.vertices) {
+            v.y() = -v.y(); // half a turn about the x axis: exact
+            v.z() = -v.z();
+            v[axis] += shift;
+        }
+        a.append(b);
+        const double sum = enclosed_volume(a);
+        MeshSummary s;
+        EXPECT_EQ(test::mesh_problems<3>(fmt::format("campaign_bullets_apart_{}", axis), a, 6,
+                                         "[-12.0, -12.0, -12.0]", "[20.0, 20.0, 20.0]", 0.0, &s),
+                  "")
+            << "axis " << axis;
+        EXPECT_NEAR(s.body_volume, sum, 1e-12 * sum) << "axis " << axis;
+        std::printf("two bullets %.17g apart along axis %d: body %.17g, sum %.17g\n", shift, axis,
+                    s.body_volume, sum);
+    }
 }
