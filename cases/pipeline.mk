@@ -28,7 +28,9 @@
 #                                   mesh; statics.csv gathers their final rows (cases/
 #                                   statics-table.sh). STATIC_EVERY=K (default 1): every K-th
 #                                   step of one period of the motion (PLAN_PERIOD_STEPS);
-#                                   STATIC_STEPS="0 5 10" names the steps instead.
+#                                   STATIC_STEPS="0 5 10" names the steps instead. The
+#      out/static/steps.txt         list of the last sweep: statics.csv holds those steps only
+#                                   (the folders of steps dropped from it stay on disk).
 #
 # Every product is one target with its true prerequisites (the case file, the surface files it
 # names, the executable that makes it, and the meshes an operator maps between), and is
@@ -71,7 +73,7 @@ SOLVE_SUMMARY_SCRIPT := $(PIPELINE_DIR)solve-summary.sh
 
 .DELETE_ON_ERROR:
 .SECONDEXPANSION:
-.PHONY: all plan meshes operators summary solve statics clean
+.PHONY: all plan meshes operators summary solve statics clean FORCE
 
 all: $(OUT)/solve.txt
 
@@ -175,6 +177,14 @@ STATIC_FILES := $(STATIC_DIRS:%=%/forces.csv)
 
 statics: $(OUT)/statics.csv
 
+# The list of static steps, rewritten only when it changes, so that statics.csv is rebuilt
+# when the list shrinks too (a coarser STATIC_EVERY): it then leaves the former steps' folders
+# out of the table (they stay on disk).
+$(OUT)/static/steps.txt: FORCE
+	@mkdir -p $(OUT)/static
+	@echo "$(STATIC_STEPS)" | cmp -s - $@ || echo "$(STATIC_STEPS)" >$@
+FORCE:
+
 $(STATIC_FILES): $(OUT)/static/step_%/forces.csv: $$(OUT)/meshes/$$(STATIC_MESH.$$*).cwm $(CASE) $(SOLVER)
 	@mkdir -p $(OUT)/static $(OUT)/logs
 	@rm -rf $(OUT)/static/.step_$*.tmp
@@ -184,7 +194,7 @@ $(STATIC_FILES): $(OUT)/static/step_%/forces.csv: $$(OUT)/meshes/$$(STATIC_MESH.
 	@rm -rf $(OUT)/static/step_$* && mv $(OUT)/static/.step_$*.tmp $(OUT)/static/step_$*
 	@echo "[$$(for f in $(STATIC_FILES); do [ -f $$f ] && echo; done | wc -l)/$(words $(STATIC_FILES))] statics: step $* ($$(sed -n 's/.*static step [0-9]*: \(phi [^,]*, delta [^,]*\),.*/\1/p' $(OUT)/logs/static_$*.log); $$(sed -n 's/.*steady: \([0-9]* cycles, residual down [0-9.]* orders\).*/\1/p' $(OUT)/logs/static_$*.log))"
 
-$(OUT)/statics.csv: $(STATIC_FILES) $(STATICS_SCRIPT)
+$(OUT)/statics.csv: $(STATIC_FILES) $(OUT)/static/steps.txt $(STATICS_SCRIPT)
 	@[ -n "$(STATIC_FILES)" ] || { echo "statics: no static step (the motion has no period in whole steps: give STATIC_STEPS)" >&2; exit 1; }
 	@sh $(STATICS_SCRIPT) $(STATIC_DIRS) >$(OUT)/.statics.csv.tmp && mv $(OUT)/.statics.csv.tmp $@
 	@echo "statics: $@ ($(words $(STATIC_FILES)) steps)"

@@ -5,6 +5,7 @@
 #   make -C cases/rolling-missile runs PRESET=local -j2    # the runs and statics alone
 #   make -C cases/rolling-missile report PRESET=quick      # the report (remakes what it needs)
 #   make -C cases/rolling-missile list PRESET=local        # the runs and their folders
+#   make -C cases/rolling-missile publish PRESET=local     # the report copied to docs/study-local
 #
 # Products in out/PRESET/: RUN/case.toml (written from study.toml by scripts/study/
 # write_cases.py, rewritten only when its text changes), RUN/out/ (that case's pipeline,
@@ -28,7 +29,7 @@ make_jobs = $(if $(filter -j,$(MAKEFLAGS)),0,$(or $(lastword $(patsubst -j%,%,$(
 threads = $(or $(THREADS),$(if $(filter 0,$(make_jobs)),1,$(shell j=$(make_jobs); t=$$(( $(CORES) / j )); [ $$t -ge 1 ] || t=1; echo $$t)))
 
 .DELETE_ON_ERROR:
-.PHONY: all runs report list clean FORCE
+.PHONY: all runs report publish list clean FORCE
 
 all: report
 
@@ -63,6 +64,17 @@ $(STUDY)/report/report.md: $(SOLVES) $(STATICS) $(STUDY)/report/pictures.json \
 	@$(PYTHON) $(SCRIPTS)/report.py $(STUDY) $(STUDY)/report
 
 report: $(STUDY)/report/report.md
+
+# The report's files for docs/ (the study's result): report.md and .html, tables.json, the
+# plots and pictures, the animated GIF and the animation's first frame, which both report
+# files show (the other frames stay in out/).
+PUBLISH ?= ../../docs/study-$(PRESET)
+publish: report
+	@rm -rf $(PUBLISH) && mkdir -p $(PUBLISH)/animation
+	@cp $(addprefix $(STUDY)/report/,report.md report.html tables.json animation.gif) \
+	    $(STUDY)/report/*.png $(PUBLISH)/
+	@cp $(STUDY)/report/animation/frame_000.png $(PUBLISH)/animation/
+	@echo "publish: $(STUDY)/report -> $(PUBLISH) ($$(du -sh $(PUBLISH) | cut -f1))"
 
 list:
 	@for r in $(STUDY_RUNS); do \
