@@ -106,14 +106,11 @@ template <int Dim> struct Repaired {
     std::string error;     ///< "" or why the repaired union still fails check_surface
 };
 
-/// The exact repair (nothing moves), then check_surface; only if that fails, the snapping
-/// repair of features below round-off on the same rounded union, and the check again. A union
-/// split along contacts (not `merged.manifold`) touches itself at coincident vertices there,
-/// which the check then allows (SurfaceCheckOptions).
-template <int Dim> Repaired<Dim> repair_union(surface_detail::MergedShells<Dim> merged) {
+/// The exact repair (nothing moves), then check_surface (`options`); only if that fails, the
+/// snapping repair of features below round-off on the same rounded union, and the check again.
+template <int Dim> Repaired<Dim> repair_and_check(const surface_detail::MergedShells<Dim>& merged,
+                                                  const SurfaceCheckOptions& options) {
     Repaired<Dim> out;
-    SurfaceCheckOptions options;
-    options.allow_contact_at_coincident_vertices = !merged.manifold;
     std::string first_problem;
     for (const bool snap : {false, true}) {
         out.merged = merged;
@@ -137,6 +134,30 @@ template <int Dim> Repaired<Dim> repair_union(surface_detail::MergedShells<Dim> 
         }
     }
     return out;
+}
+
+/// True if two vertices of `s` have the same coordinates.
+template <int Dim> bool has_coincident_vertices(const Surface<Dim>& s) {
+    std::vector<Vec<Dim>> sorted = s.vertices;
+    std::sort(sorted.begin(), sorted.end(), [](const Vec<Dim>& a, const Vec<Dim>& b) {
+        return std::lexicographical_compare(a.data(), a.data() + Dim, b.data(), b.data() + Dim);
+    });
+    return std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end();
+}
+
+/// repair_and_check. A union split along contacts (not `merged.manifold`) touches itself at
+/// coincident vertices there, which the check then allows (SurfaceCheckOptions). So may a
+/// manifold union whose shell touches itself at a point (CGAL splits that vertex); it is
+/// checked so only after failing the strict check, so that no union valid before changes.
+template <int Dim> Repaired<Dim> repair_union(const surface_detail::MergedShells<Dim>& merged) {
+    SurfaceCheckOptions options;
+    options.allow_contact_at_coincident_vertices = !merged.manifold;
+    Repaired<Dim> out = repair_and_check(merged, options);
+    if (out.error.empty() || !merged.manifold || !has_coincident_vertices(merged.surface))
+        return out;
+    options.allow_contact_at_coincident_vertices = true;
+    Repaired<Dim> touching = repair_and_check(merged, options);
+    return touching.error.empty() ? touching : out;
 }
 
 } // namespace
@@ -235,7 +256,7 @@ template <int Dim> Surface<Dim> surface_union(const Surface<Dim>& surface) {
             spdlog::info("surface union of components {}: shells touch at {} point(s); the "
                          "union's loops pass there twice, one vertex per fluid wedge",
                          names, merged.contact_vertices);
-        Repaired<Dim> result = repair_union(std::move(merged));
+        Repaired<Dim> result = repair_union(merged);
         if (!result.error.empty())
             throw InputError(
                 fmt::format("surface union of components {}: the result, after rounding its {} new "

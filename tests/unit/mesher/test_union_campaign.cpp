@@ -13,7 +13,8 @@
 // Touching parts (3D and 2D): boxes sharing part of a face, a fin whose root face lies in a
 // flat facet of a polygonal cylinder, boxes touching along an edge, a wedge lying on its edge
 // on a face or along an edge, a box or a pyramid touching at a point, a face and an edge
-// contact in one group, a U of bars that touches itself along edges; rectangles sharing part
+// contact in one group, a U of bars that touches itself along edges, a ring of bars that
+// touches itself at a point; rectangles sharing part
 // of a side, touching at a corner, a U of bars closed at two corners. Each is moved by an
 // exact symmetry and a shift, so the contacts stay exact, and its union's volume is known.
 //
@@ -432,9 +433,24 @@ ContactArrangement<3> random_contact_3d(std::uint64_t seed) {
             a.recipe = fmt::format("box a [0, 1]^3, pyramid apex {}, half width {}, height {}",
                                    coords(apex), w, h);
         }
-    } else { // mixed: b sharing part of a's face x = 1, c touching b along an edge; or a U of
-             // overlapping bars closed by one touching two of them along an edge each
-        if (chance(rng, 0.5)) {
+    } else { // mixed: b sharing part of a's face x = 1, c touching b along an edge; a U of
+             // overlapping bars closed by one touching two of them along an edge each; or a
+             // ring of bars whose last touches the first at a corner (a shell touching itself
+             // at a point)
+        const int mixed = std::uniform_int_distribution<>(0, 2)(rng);
+        if (mixed == 2) {
+            const double h = pick<double>(rng, {1.0, 1.5});
+            const Vec3 alo(0, 0, 0), ahi(3, 1, 1), blo(2, 0, 0), bhi(3, 3, 1 + h);
+            const Vec3 flo(-1, 2, 1), fhi(2.5, 3, 1 + h), clo(-1, 1, 1), chi(0, 2, 1 + h);
+            a.surface = test::joined<3>({test::box("a", alo, ahi), test::box("b", blo, bhi),
+                                         test::box("f", flo, fhi), test::box("c", clo, chi)});
+            a.volume = (ahi - alo).prod() + (bhi - blo).prod() + (fhi - flo).prod() +
+                       (chi - clo).prod() - box_overlap<3>(alo, ahi, blo, bhi) -
+                       box_overlap<3>(blo, bhi, flo, fhi);
+            a.recipe = fmt::format("ring of boxes [0, 3]x[0, 1]x[0, 1], [2, 3]x[0, 3]x[0, {0}], "
+                                   "[-1, 2.5]x[2, 3]x[1, {0}], [-1, 0]x[1, 2]x[1, {0}]",
+                                   1 + h);
+        } else if (mixed == 0) {
             const Vec3 blo(1.0, eighths(0, 4), 0.0), bhi(2.0, blo.y() + eighths(2, 8), 1.0);
             const Vec3 clo(2.0, bhi.y(), eighths(-4, 4));
             const Vec3 chi(2.0 + eighths(1, 8), bhi.y() + eighths(1, 8), clo.z() + eighths(2, 8));
@@ -510,6 +526,9 @@ template <int Dim> int contact_campaign(std::uint64_t first_seed, int count) {
             else
                 a = random_contact_2d(seed);
             recipe = a.recipe;
+            if (std::getenv("CAMPAIGN_VERBOSE"))
+                std::printf("%dD contact seed %llu: %s\n", Dim,
+                            static_cast<unsigned long long>(seed), recipe.c_str());
             const Bounds<Dim> b = bounds(a.surface);
             Vec<Dim> lo, hi;
             for (int d = 0; d < Dim; ++d) {

@@ -427,6 +427,16 @@ TEST(SurfaceUnion3dContact, WedgeEdgeOnAFaceOrAlongAnEdge) {
                              1.0 + 2.0 * wedge);
 }
 
+TEST(SurfaceUnion3dContact, ShellTouchingItselfAtAPoint) {
+    // A bar a, a tall bar b over its end, a bar f from b's top back over a, and a box c under
+    // f's far end (sharing a face with it) whose corner touches a's corner (0, 1, 1): CGAL's
+    // union is a manifold with that vertex split, one shell touching itself at a point.
+    const Triangulation s =
+        joined<3>({box("a", {0, 0, 0}, {3, 1, 1}), box("b", {2, 0, 0}, {3, 3, 2}),
+                   box("f", {-1, 2, 1}, {2.5, 3, 2}), box("c", {-1, 1, 1}, {0, 2, 2})});
+    expect_unites_and_meshes("self_point", s, 3.0 + 6.0 - 1.0 + 3.5 - 0.5 + 1.0);
+}
+
 TEST(SurfaceUnion3dContact, ThreeWedgesAboutOneEdge) {
     // Three prisms whose sections are 40 deg wedges at 0, 120 and 240 deg about the x axis:
     // an edge of six faces, three fluid wedges between them.
