@@ -29,15 +29,7 @@ Polyline circle(const std::string& name, const Vec2& centre, double radius, int 
     return make_circle(spec);
 }
 
-/// An axis-aligned rectangle, counter-clockwise, one component.
-Polyline rectangle(const std::string& name, const Vec2& lo, const Vec2& hi) {
-    Polyline p;
-    p.components.push_back({1, name});
-    p.vertices = {lo, Vec2(hi.x(), lo.y()), hi, Vec2(lo.x(), hi.y())};
-    p.facets = {{0, 1}, {1, 2}, {2, 3}, {3, 0}};
-    p.facet_component.assign(4, 0);
-    return p;
-}
+using test::rectangle;
 
 SurfaceReport checked(const Polyline& s) {
     test::FpeTrapsOff traps_off;
